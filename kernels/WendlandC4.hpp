@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \brief Wendland C4 kernel, support 2h: W = C (1 - q/2)^6 (35/12 q^2 + 3q + 1), q = r/h.
+#include <Kokkos_Core.hpp>
+
+namespace Isph {
+
+template <int Dim> struct WendlandC4 {
+  static_assert(Dim == 2 || Dim == 3, "Wendland C4 is defined here for 2D and 3D");
+  double h;
+  double c;
+
+  explicit WendlandC4(double h_) : h(h_), c(Dim == 2 ? 9.0 / (4.0 * M_PI * h_ * h_) : 495.0 / (256.0 * M_PI * h_ * h_ * h_)) {}
+
+  KOKKOS_INLINE_FUNCTION double radius() const { return 2.0 * h; }
+  KOKKOS_INLINE_FUNCTION double value(double r) const {
+    const double q = r / h;
+    if (q >= 2.0) return 0.0;
+    const double a = 1.0 - 0.5 * q, a2 = a * a;
+    return c * a2 * a2 * a2 * (35.0 / 12.0 * q * q + 3.0 * q + 1.0);
+  }
+  KOKKOS_INLINE_FUNCTION double derivative(double r) const {
+    const double q = r / h;
+    if (q >= 2.0) return 0.0;
+    const double a = 1.0 - 0.5 * q, a2 = a * a;
+    return -(14.0 / 3.0) * q * (1.0 + 2.5 * q) * c / h * a2 * a2 * a;
+  }
+};
+
+} // namespace Isph

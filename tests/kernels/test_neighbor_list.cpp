@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Cell-list neighbour search against brute force: random and lattice sets, points on cell
+// faces, periodic wrap, empty cells, one point, boxes barely larger than the cutoff.
+#include "Spaces.hpp"
+#include <Lattice.hpp>
+#include <NeighborList.hpp>
+#include <PeriodicImages.hpp>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+using namespace Isph;
+
+namespace {
+
+using Rows = std::vector<std::vector<int>>;
+
+template <int Dim, class HostX> Rows bruteForce(const HostX& x, int n_rows, int n, double cutoff, const Box<Dim>* periodic_box = nullptr) {
+  Rows rows(n_rows);
+  for (int i = 0; i < n_rows; ++i)
+    for (int j = 0; j < n; ++j) {
+      double r2 = 0.0;
+      for (int d = 0; d < Dim; ++d) {
+        double e = x(i, d) - x(j, d);
+        if (periodic_box && periodic_box->periodic[d]) e -= periodic_box->length(d) * std::round(e / periodic_box->length(d));
+        r2 += e * e;
+      }
+      if (r2 < cutoff * cutoff) rows[i].push_back(j);
+    }
+  return rows;
+}
+
+template <class Mem> Rows toRows(const NeighborList<Mem>& list, const std::vector<int>* map = nullptr) {
+  auto off = IsphTest::toHost(list.offset);
+  auto idx = IsphTest::toHost(list.index);
+  Rows rows(list.n_rows);
+  for (int i = 0; i < list.n_rows; ++i) {
+    for (size_t k = off(i); k < off(i + 1); ++k) rows[i].push_back(map ? (*map)[idx(k)] : idx(k));
+    if (map) std::sort(rows[i].begin(), rows[i].end());
+  }
+  return rows;
+}
+
+template <int Dim, class Space> PointView<Dim, typename Space::memory_space> fromHost(const std::vector<std::array<double, Dim>>& p) {
+  PointView<Dim, typename Space::memory_space> x("Isph::Test::x", p.size());
+  auto h = Kokkos::create_mirror_view(x);
+  for (size_t i = 0; i < p.size(); ++i)
+    for (int d = 0; d < Dim; ++d) h(i, d) = p[i][d];
+  Kokkos::deep_copy(x, h);
+  return x;
+}
+
+template <int Dim> std::vector<std::array<double, Dim>> randomPoints(int n, double lo, double hi, std::uint64_t seed) {
+  std::vector<std::array<double, Dim>> p(n);
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < Dim; ++d) p[i][d] = lo + (hi - lo) * 0.5 * (1.0 + uniformSigned(seed, i, d));
+  return p;
+}
+
+template <class Space, int Dim> void checkAgainstBruteForce(const std::vector<std::array<double, Dim>>& p, int n_rows, double cutoff) {
+  auto x = fromHost<Dim, Space>(p);
+  const auto list = buildNeighborList(Space(), ConstPointView<Dim, typename Space::memory_space>(x), n_rows, static_cast<int>(p.size()), cutoff);
+  const Rows got = toRows(list);
+  const Rows want = bruteForce<Dim>(IsphTest::toHost(x), n_rows, static_cast<int>(p.size()), cutoff);
+  ASSERT_EQ(got.size(), want.size());
+  for (int i = 0; i < n_rows; ++i) ASSERT_EQ(got[i], want[i]) << "row " << i;
+  EXPECT_EQ(IsphTest::toHost(list.offset)(n_rows), list.numPairs());
+}
+
+/// Periodic set: images within the cutoff appended, rows mapped back to their sources.
+template <class Space, int Dim> void checkPeriodic(const Box<Dim>& box, const Kokkos::Array<int, Dim>& n, double chi, double cutoff) {
+  auto x = makeLattice(Space(), box, n, chi, 7);
+  const int np = static_cast<int>(x.extent(0));
+  const auto img = appendPeriodicImages(Space(), ConstPointView<Dim, typename Space::memory_space>(x), np, box, cutoff);
+  const auto list = buildNeighborList(Space(), ConstPointView<Dim, typename Space::memory_space>(img.x), np, np + img.numImages(), cutoff);
+  std::vector<int> source(np + img.numImages());
+  auto src = IsphTest::toHost(img.source);
+  for (int i = 0; i < np; ++i) source[i] = i;
+  for (int k = 0; k < img.numImages(); ++k) source[np + k] = src(k);
+  const Rows got = toRows(list, &source);
+  const Rows want = bruteForce<Dim>(IsphTest::toHost(x), np, np, cutoff, &box);
+  for (int i = 0; i < np; ++i) ASSERT_EQ(got[i], want[i]) << "row " << i;
+}
+
+} // namespace
+
+template <class Space> class NeighborListTest : public ::testing::Test {};
+TYPED_TEST_SUITE(NeighborListTest, IsphTest::Spaces);
+
+TYPED_TEST(NeighborListTest, RandomPoints) {
+  checkAgainstBruteForce<TypeParam, 2>(randomPoints<2>(1500, -1.0, 2.0, 1), 1500, 0.17);
+  checkAgainstBruteForce<TypeParam, 3>(randomPoints<3>(1500, 0.0, 1.0, 2), 1500, 0.21);
+  checkAgainstBruteForce<TypeParam, 3>(randomPoints<3>(800, 0.0, 1.0, 3), 300, 0.3);  // rows < points (ghosts)
+}
+
+TYPED_TEST(NeighborListTest, LatticeWithPairsAtTheCutoff) {
+  // spacing 0.1, cutoff exactly 2 spacings: pairs at the cutoff distance are excluded both ways
+  std::vector<std::array<double, 2>> p;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 17; ++j) p.push_back({0.1 * i, 0.1 * j});
+  checkAgainstBruteForce<TypeParam, 2>(p, static_cast<int>(p.size()), 0.2);
+  std::vector<std::array<double, 3>> q;
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 8; ++j)
+      for (int k = 0; k < 7; ++k) q.push_back({0.1 * i, 0.1 * j, 0.1 * k});
+  checkAgainstBruteForce<TypeParam, 3>(q, static_cast<int>(q.size()), 0.3);
+}
+
+TYPED_TEST(NeighborListTest, PointsOnCellFaces) {
+  // extent 4 and cutoff 0.99 give 4 cells of width exactly 1: every fourth lattice line lies on a face
+  std::vector<std::array<double, 2>> p;
+  for (int i = 0; i <= 16; ++i)
+    for (int j = 0; j <= 16; ++j) p.push_back({0.25 * i, 0.25 * j});
+  checkAgainstBruteForce<TypeParam, 2>(p, static_cast<int>(p.size()), 0.99);
+  std::vector<std::array<double, 3>> q;
+  for (int i = 0; i <= 8; ++i)
+    for (int j = 0; j <= 8; ++j)
+      for (int k = 0; k <= 8; ++k) q.push_back({0.5 * i, 0.5 * j, 0.5 * k});
+  checkAgainstBruteForce<TypeParam, 3>(q, static_cast<int>(q.size()), 0.99);
+}
+
+TYPED_TEST(NeighborListTest, EmptyCellsAndSparseSets) {
+  auto a = randomPoints<3>(200, 0.0, 0.2, 4), b = randomPoints<3>(200, 5.0, 5.2, 5);
+  a.insert(a.end(), b.begin(), b.end());  // two clusters, the cells between them are empty
+  checkAgainstBruteForce<TypeParam, 3>(a, static_cast<int>(a.size()), 0.05);
+  checkAgainstBruteForce<TypeParam, 2>(randomPoints<2>(50, 0.0, 1000.0, 6), 50, 0.01);  // almost no pairs
+}
+
+TYPED_TEST(NeighborListTest, OnePointAndNone) {
+  checkAgainstBruteForce<TypeParam, 2>({{0.3, 0.4}}, 1, 0.5);
+  checkAgainstBruteForce<TypeParam, 3>({{0.3, 0.4, 0.5}}, 1, 0.5);
+  checkAgainstBruteForce<TypeParam, 3>({}, 0, 0.5);
+}
+
+TYPED_TEST(NeighborListTest, BoxBarelyLargerThanCutoff) {
+  checkAgainstBruteForce<TypeParam, 2>(randomPoints<2>(300, 0.0, 1.001, 8), 300, 1.0);
+  checkAgainstBruteForce<TypeParam, 3>(randomPoints<3>(300, 0.0, 1.0, 9), 300, 0.999);
+}
+
+TYPED_TEST(NeighborListTest, PeriodicWrap) {
+  Box<2> b2{{0.0, -1.0}, {1.0, 2.0}, {true, true}};
+  checkPeriodic<TypeParam, 2>(b2, {20, 60}, 0.25, 0.15);
+  Box<2> half{{0.0, 0.0}, {1.0, 1.0}, {true, false}};  // periodic in x only
+  checkPeriodic<TypeParam, 2>(half, {24, 24}, 0.5, 0.13);
+  Box<3> b3{{0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, {true, true, true}};
+  checkPeriodic<TypeParam, 3>(b3, {12, 12, 12}, 0.25, 0.25);
+}
+
+TYPED_TEST(NeighborListTest, PeriodicBoxBarelyTwiceTheCutoff) {
+  // the smallest periodic box this design admits: L = 2 cutoff (1 + 1e-9); every pair still unique
+  const double cutoff = 0.5 / (1.0 + 1e-9);
+  Box<2> b2{{0.0, 0.0}, {1.0, 1.0}, {true, true}};
+  checkPeriodic<TypeParam, 2>(b2, {10, 10}, 0.4, cutoff);
+  Box<3> b3{{0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, {true, true, true}};
+  checkPeriodic<TypeParam, 3>(b3, {6, 6, 6}, 0.4, cutoff);
+}

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Consistency: the corrected gradient and divergence are exact for linear fields and the
+// corrected Laplacian for quadratic ones, on lattices perturbed by up to half a spacing; the
+// assembled Laplacian row applied to a field equals the operator.
+#include "Discretization.hpp"
+#include <cmath>
+
+using namespace Isph;
+
+namespace {
+
+template <class Space, int Dim> void checkExactness(int m, double chi) {
+  using Mem = typename Space::memory_space;
+  IsphTest::Discretization<Space, Dim> disc(m, chi);
+  const double a[3] = {1.7, -0.9, 0.4}, c0 = 0.3;
+  const double H[3][3] = {{2.0, 0.7, -0.3}, {0.7, -1.1, 0.5}, {-0.3, 0.5, 0.8}};
+  double trH = 0.0, amax = 0.0;
+  for (int d = 0; d < Dim; ++d) {
+    trH += H[d][d];
+    amax = std::max(amax, std::abs(a[d]));
+  }
+  auto linear = disc.field([&](const std::array<double, Dim>& x) {
+    double s = c0;
+    for (int d = 0; d < Dim; ++d) s += a[d] * x[d];
+    return s;
+  });
+  auto quadratic = disc.field([&](const std::array<double, Dim>& x) {
+    double s = c0;
+    for (int d = 0; d < Dim; ++d) {
+      s += a[d] * x[d];
+      for (int e = 0; e < Dim; ++e) s += 0.5 * H[d][e] * x[d] * x[e];
+    }
+    return s;
+  });
+  // u = M x: divergence tr M; take M = H + a (x) e_0 (not symmetric)
+  PointView<Dim, Mem> u("Isph::Test::u", disc.total);
+  {
+    auto hu = Kokkos::create_mirror_view(u);
+    auto x = disc.hostPositions();
+    for (int i = 0; i < disc.total; ++i)
+      for (int c = 0; c < Dim; ++c) {
+        hu(i, c) = 0.0;
+        for (int d = 0; d < Dim; ++d) hu(i, c) += (H[c][d] + (d == 0 ? a[c] : 0.0)) * x(i, d);
+      }
+    Kokkos::deep_copy(u, hu);
+  }
+  const double trM = trH + a[0];
+
+  auto grad = IsphTest::toHost(disc.gradient(linear));
+  auto lap = IsphTest::toHost(disc.laplacian(quadratic));
+  ScalarView<Mem> div("Isph::Test::div", disc.n);
+  correctedDivergence(Space(), disc.nb, disc.w, disc.V(), disc.cG(), ConstPointView<Dim, Mem>(u), div);
+  auto hdiv = IsphTest::toHost(div);
+  auto coeff = IsphTest::toHost(disc.coefficients());
+  auto off = IsphTest::toHost(disc.list.offset);
+  auto idx = IsphTest::toHost(disc.list.index);
+  auto q = IsphTest::toHost(quadratic);
+
+  double eg = 0.0, el = 0.0, ed = 0.0, erow = 0.0;
+  for (int i = 0; i < disc.n; ++i) {
+    for (int d = 0; d < Dim; ++d) eg = std::max(eg, std::abs(grad(i, d) - a[d]) / amax);
+    el = std::max(el, std::abs(lap(i) - trH) / std::abs(trH));
+    ed = std::max(ed, std::abs(hdiv(i) - trM) / std::abs(trM));
+    double row = 0.0;
+    for (size_t k = off(i); k < off(i + 1); ++k) row += coeff(k) * q(idx(k));
+    erow = std::max(erow, std::abs(row - lap(i)) / std::abs(trH));
+  }
+  EXPECT_LT(eg, 1e-10) << "gradient of a linear field, chi = " << chi;
+  EXPECT_LT(ed, 1e-10) << "divergence of a linear field, chi = " << chi;
+  EXPECT_LT(el, 1e-10) << "Laplacian of a quadratic field, chi = " << chi;
+  EXPECT_LT(erow, 1e-10) << "assembled row vs operator, chi = " << chi;
+}
+
+} // namespace
+
+template <class Space> class ExactnessTest : public ::testing::Test {};
+TYPED_TEST_SUITE(ExactnessTest, IsphTest::Spaces);
+
+TYPED_TEST(ExactnessTest, Linear2DAndQuadratic2D) {
+  for (double chi : {0.0, 0.1, 0.25, 0.5}) checkExactness<TypeParam, 2>(24, chi);
+}
+TYPED_TEST(ExactnessTest, Linear3DAndQuadratic3D) {
+  for (double chi : {0.0, 0.1, 0.25, 0.5}) checkExactness<TypeParam, 3>(10, chi);
+}
+
+TYPED_TEST(ExactnessTest, LaplacianRowsSumToZeroAndVolumesTileTheBox) {
+  IsphTest::Discretization<TypeParam, 2> disc(20, 0.25);
+  auto coeff = IsphTest::toHost(disc.coefficients());
+  auto off = IsphTest::toHost(disc.list.offset);
+  auto V = IsphTest::toHost(disc.volume);
+  double vsum = 0.0;
+  for (int i = 0; i < disc.n; ++i) {
+    double s = 0.0, scale = 0.0;
+    for (size_t k = off(i); k < off(i + 1); ++k) {
+      s += coeff(k);
+      scale = std::max(scale, std::abs(coeff(k)));
+    }
+    EXPECT_LT(std::abs(s), 1e-12 * scale);
+    vsum += V(i);
+  }
+  EXPECT_NEAR(vsum, 1.0, 0.02);  // Shepard volumes approximate the unit box's area
+}
