@@ -45,7 +45,7 @@ endif()
 message(STATUS "isph: Kokkos from ${ISPH_KOKKOS_SOURCE}")
 
 add_library(isph_kernels INTERFACE)
-target_include_directories(isph_kernels INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/kernels)
+target_include_directories(isph_kernels INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(isph_kernels INTERFACE isph_kokkos)
 
 if(NOT ISPH_KERNELS_ONLY)

@@ -3,18 +3,18 @@
 /// \brief Test fixture: a perturbed lattice in a periodic box with its images, neighbour list,
 /// volumes and correction tensors, built with the kernels under test on one execution space.
 #include "Spaces.hpp"
-#include <CorrectedDivergence.hpp>
-#include <CorrectedGradient.hpp>
-#include <CorrectedLaplacian.hpp>
-#include <GradientCorrection.hpp>
-#include <LaplacianCorrection.hpp>
-#include <Lattice.hpp>
-#include <PeriodicImages.hpp>
-#include <StandardDivergence.hpp>
-#include <StandardGradient.hpp>
-#include <StandardLaplacian.hpp>
-#include <Volume.hpp>
-#include <WendlandC2.hpp>
+#include <kernels/CorrectedDivergence.hpp>
+#include <kernels/CorrectedGradient.hpp>
+#include <kernels/CorrectedLaplacian.hpp>
+#include <kernels/GradientCorrection.hpp>
+#include <kernels/LaplacianCorrection.hpp>
+#include <kernels/Lattice.hpp>
+#include <kernels/PeriodicImages.hpp>
+#include <kernels/StandardDivergence.hpp>
+#include <kernels/StandardGradient.hpp>
+#include <kernels/StandardLaplacian.hpp>
+#include <kernels/Volume.hpp>
+#include <kernels/WendlandC2.hpp>
 #include <array>
 #include <functional>
 

@@ -2,9 +2,9 @@
 // Cell-list neighbour search against brute force: random and lattice sets, points on cell
 // faces, periodic wrap, empty cells, one point, boxes barely larger than the cutoff.
 #include "Spaces.hpp"
-#include <Lattice.hpp>
-#include <NeighborList.hpp>
-#include <PeriodicImages.hpp>
+#include <kernels/Lattice.hpp>
+#include <kernels/NeighborList.hpp>
+#include <kernels/PeriodicImages.hpp>
 #include <algorithm>
 #include <cmath>
 #include <vector>

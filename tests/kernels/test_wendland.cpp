@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Kernel normalisation by quadrature, derivative against finite differences, compact support.
-#include <WendlandC2.hpp>
-#include <WendlandC4.hpp>
+#include <kernels/WendlandC2.hpp>
+#include <kernels/WendlandC4.hpp>
 #include <gtest/gtest.h>
 
 namespace {

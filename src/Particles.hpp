@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \brief The particle store: Kokkos Views of every per-particle field, owned particles first
+/// (sorted by global id after each migration), then ghosts in (owner rank, global id, image) order.
+#include "Config.hpp"
+
+namespace Isph {
+
+enum class Kind : int { Fluid = 0, Wall = 1 };
+
+template <int Dim> struct Particles {
+  PointView<Dim, MemSpace> x;          ///< position (ghosts: shifted to their periodic image)
+  PointView<Dim, MemSpace> u;          ///< velocity
+  ScalarView<MemSpace> p;              ///< pressure
+  ScalarView<MemSpace> volume;         ///< V_i = 1 / sum_j W_ij
+  Kokkos::View<GO*, MemSpace> gid;     ///< global id: the row of the implicit matrices
+  Kokkos::View<int*, MemSpace> kind;   ///< Kind
+  Kokkos::View<int*, MemSpace> owner;  ///< owning rank (ghosts: where their values come from)
+  int n_owned = 0;
+  int n_ghost = 0;
+
+  Particles()
+      : x("Isph::Particles::x", 0), u("Isph::Particles::u", 0), p("Isph::Particles::p", 0), volume("Isph::Particles::volume", 0),
+        gid("Isph::Particles::gid", 0), kind("Isph::Particles::kind", 0), owner("Isph::Particles::owner", 0) {}
+
+  int size() const { return n_owned + n_ghost; }
+  int capacity() const { return static_cast<int>(gid.extent(0)); }
+
+  /// Makes room for n particles, keeping the first size() of them. Grows by at least 25% so
+  /// that repeated halo builds settle on a capacity and stop allocating.
+  void reserve(int n) {
+    if (n <= capacity()) return;
+    const int c = std::max(n, capacity() + capacity() / 4);
+    Kokkos::resize(x, c);
+    Kokkos::resize(u, c);
+    Kokkos::resize(p, c);
+    Kokkos::resize(volume, c);
+    Kokkos::resize(gid, c);
+    Kokkos::resize(kind, c);
+    Kokkos::resize(owner, c);
+  }
+};
+
+} // namespace Isph
