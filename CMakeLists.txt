@@ -52,6 +52,8 @@ if(NOT ISPH_KERNELS_ONLY)
   add_subdirectory(src)
   add_subdirectory(drivers)
 endif()
+# Tests may run several at a time on 2 shared cores: threads must not spin (see README).
+set(ISPH_TEST_ENV "OMP_NUM_THREADS=2;OMP_PROC_BIND=false;OMP_WAIT_POLICY=passive")
 if(ISPH_ENABLE_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -17,7 +17,7 @@ template <int Dim, class Kernel> class Discretization {
 public:
   Discretization(MPI_Comm comm, const Box<Dim>& box, const Kernel& w, double skin) : halo_(comm, box), w_(w), skin_(skin) {}
 
-  /// New ghosts and neighbour list (collective), then refresh().
+  /// New ghosts and neighbour list (collective); refresh() must follow.
   void rebuild(Particles<Dim>& P) {
     list_ = halo_.build(P, cutoff());
     nb_ = Neighborhood<Dim, MemSpace>(ConstPointView<Dim, MemSpace>(P.x), list_);
@@ -25,7 +25,6 @@ public:
       G_ = TensorView<Dim, MemSpace>("Isph::Discretization::G", P.n_owned);
       L_ = TensorView<Dim, MemSpace>("Isph::Discretization::L", P.n_owned);
     }
-    refresh(P);
   }
   /// Volumes (owned, then to ghosts) and correction tensors for the current positions.
   void refresh(Particles<Dim>& P) {

@@ -2,9 +2,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Tests may run several at a time on 2 shared cores: threads must not spin (see README).
-set(ISPH_TEST_ENV "OMP_NUM_THREADS=2;OMP_PROC_BIND=false;OMP_WAIT_POLICY=passive")
-
 # isph_add_gtest(NAME SOURCES ... LIBS ... [RANKS n ...] [LABELS ...])
 # Without RANKS: each GoogleTest case becomes a ctest test. With RANKS: the whole executable
 # runs under mpirun once per rank count, as NAME_npN.
@@ -30,4 +27,5 @@ endfunction()
 add_subdirectory(kernels)
 if(NOT ISPH_KERNELS_ONLY)
   add_subdirectory(src)
+  add_subdirectory(drivers)
 endif()

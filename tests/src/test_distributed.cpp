@@ -174,6 +174,7 @@ template <int Dim> void checkOperators(const Box<Dim>& box, const Kokkos::Array<
     auto P = IsphTest::partitionedLattice<Dim>(comm, box, m, 0.25);
     Discretization<Dim, WendlandC2<Dim>> disc(comm, box, w, skin);
     disc.rebuild(P);
+    disc.refresh(P);
     ScalarView<MemSpace> f("Isph::Test::f", P.size());
     const auto x = P.x;
     const auto u = P.u;
