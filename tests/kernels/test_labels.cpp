@@ -47,5 +47,6 @@ TEST(Labels, EveryKernelAndViewIsLabelledIsph) {
   KT::set_allocate_data_callback(nullptr);
   EXPECT_GE(kernels().size(), 10u);
   for (const auto& k : kernels()) EXPECT_TRUE(isIsph(k)) << "kernel '" << k << "'";
-  for (const auto& v : views()) EXPECT_EQ(v.rfind("Isph::", 0), 0u) << "view '" << v << "'";
+  // Kokkos' own runtime buffers (e.g. Kokkos::Serial::scratch_mem) are not ours to name
+  for (const auto& v : views()) EXPECT_TRUE(v.rfind("Isph::", 0) == 0 || v.rfind("Kokkos::", 0) == 0) << "view '" << v << "'";
 }
