@@ -4,3 +4,8 @@ isph_add_gtest(distributed
   LIBS isph_core
   RANKS 1 2 4
   LABELS src)
+isph_add_gtest(linear_systems
+  SOURCES MpiMain.cpp test_linear_systems.cpp
+  LIBS isph_core
+  RANKS 1 2 4
+  LABELS src)

@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "LinearSystems.hpp"
+#include <BelosLinearProblem.hpp>
+#include <BelosSolverFactory.hpp>
+#include <BelosSolverFactory_Tpetra.hpp>
+#include <BelosTpetraAdapter.hpp>
+#include <MueLu_CreateTpetraPreconditioner.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Import.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_MultiVector.hpp>
+#include <sstream>
+#include <stdexcept>
+
+namespace Isph {
+
+namespace {
+using SC = double;
+using LO = int;
+using NO = Tpetra::Map<>::node_type;
+using map_t = Tpetra::Map<LO, GO, NO>;
+using graph_t = Tpetra::CrsGraph<LO, GO, NO>;
+using matrix_t = Tpetra::CrsMatrix<SC, LO, GO, NO>;
+using mv_t = Tpetra::MultiVector<SC, LO, GO, NO>;
+using op_t = Tpetra::Operator<SC, LO, GO, NO>;
+using import_t = Tpetra::Import<LO, GO, NO>;
+using prec_t = MueLu::TpetraOperator<SC, LO, GO, NO>;
+using problem_t = Belos::LinearProblem<SC, mv_t, op_t>;
+using solver_t = Belos::SolverManager<SC, mv_t, op_t>;
+static_assert(std::is_same<GO, map_t::global_ordinal_type>::value, "particle ids are Tpetra's global ordinals");
+static_assert(std::is_same<MemSpace, map_t::device_type::memory_space>::value, "particle Views live where Tpetra's do");
+
+/// Copies between our Views and a MultiVector's own storage, as a kernel (not a deep_copy).
+void copyIn(const ColumnsView& from, mv_t& to) {
+  auto v = to.getLocalViewDevice(Tpetra::Access::OverwriteAll);
+  const int n = static_cast<int>(from.extent(0)), m = static_cast<int>(from.extent(1));
+  Kokkos::parallel_for("Isph::LinearSystems::copyIn", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+    for (int c = 0; c < m; ++c) v(i, c) = from(i, c);
+  });
+}
+void copyOut(const mv_t& from, const ColumnsView& to) {
+  auto v = from.getLocalViewDevice(Tpetra::Access::ReadOnly);
+  const int n = static_cast<int>(to.extent(0)), m = static_cast<int>(to.extent(1));
+  Kokkos::parallel_for("Isph::LinearSystems::copyOut", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+    for (int c = 0; c < m; ++c) to(i, c) = v(i, c);
+  });
+}
+
+struct System {
+  std::string name, solver_name, reuse;
+  Teuchos::RCP<Teuchos::ParameterList> belos, muelu;
+  Teuchos::RCP<matrix_t> A;
+  Teuchos::RCP<prec_t> M;
+  Teuchos::RCP<problem_t> problem;
+  Teuchos::RCP<solver_t> solver;
+  Teuchos::RCP<mv_t> x, b;
+  bool new_pattern = true;
+
+  System(const std::string& n, const Teuchos::ParameterList& p) : name(n) {
+    solver_name = p.get<std::string>("solver");
+    reuse = p.sublist("preconditioner").get<std::string>("reuse");
+    belos = Teuchos::rcp(new Teuchos::ParameterList(p.sublist("Belos")));
+    muelu = Teuchos::rcp(new Teuchos::ParameterList(p.sublist("MueLu")));
+    if (solver_name != "GMRES" && solver_name != "CG")
+      throw std::invalid_argument("solver." + name + ".solver must be GMRES or CG, got '" + solver_name + "'");
+    if (reuse != "refresh" && reuse != "keep" && reuse != "rebuild")
+      throw std::invalid_argument("solver." + name + ".preconditioner.reuse must be refresh, keep or rebuild, got '" + reuse + "'");
+  }
+
+  SolveStats solve(const ColumnsView& rhs, const ColumnsView& guess, const Teuchos::RCP<mv_t>& coordinates) {
+    SolveStats s;
+    const int m = static_cast<int>(rhs.extent(1));
+    if (b.is_null() || static_cast<int>(b->getNumVectors()) != m) {
+      b = Teuchos::rcp(new mv_t(A->getRowMap(), m, false));
+      x = Teuchos::rcp(new mv_t(A->getRowMap(), m, false));
+      problem = Teuchos::null;
+    }
+    copyIn(rhs, *b);
+    copyIn(guess, *x);
+    double t = MPI_Wtime();
+    if (M.is_null() || new_pattern || reuse == "rebuild") {
+      Teuchos::ParameterList ml(*muelu);
+      ml.sublist("user data").set("Coordinates", coordinates);
+      M = MueLu::CreateTpetraPreconditioner(Teuchos::rcp_implicit_cast<op_t>(A), ml);
+      problem = Teuchos::null;
+    } else if (reuse == "refresh") {
+      MueLu::ReuseTpetraPreconditioner(A, *M);
+    }
+    new_pattern = false;
+    Kokkos::fence();
+    s.setup_seconds = MPI_Wtime() - t;
+    t = MPI_Wtime();
+    if (problem.is_null()) {
+      problem = Teuchos::rcp(new problem_t(A, x, b));
+      problem->setRightPrec(M);
+      if (solver.is_null()) solver = Belos::SolverFactory<SC, mv_t, op_t>().create(solver_name, belos);
+    }
+    problem->setProblem(x, b);
+    solver->setProblem(problem);
+    const Belos::ReturnType ret = solver->solve();
+    s.iterations = solver->getNumIters();
+    s.achieved_tolerance = solver->achievedTol();
+    s.converged = ret == Belos::Converged;
+    copyOut(*x, guess);
+    Kokkos::fence();
+    s.solve_seconds = MPI_Wtime() - t;
+    return s;
+  }
+};
+} // namespace
+
+struct LinearSystems::Impl {
+  MPI_Comm comm;
+  Teuchos::RCP<const Teuchos::Comm<int>> tcomm;
+  Teuchos::RCP<const map_t> row_map, col_map;
+  Teuchos::RCP<const import_t> importer;
+  Teuchos::RCP<const graph_t> graph;
+  Teuchos::RCP<mv_t> coordinates;
+  MatrixPattern pattern;
+  System helmholtz, poisson;
+  Impl(MPI_Comm c, const Teuchos::ParameterList& h, const Teuchos::ParameterList& p)
+      : comm(c), tcomm(Teuchos::rcp(new Teuchos::MpiComm<int>(c))), helmholtz("helmholtz", h), poisson("poisson", p) {}
+};
+
+LinearSystems::LinearSystems(MPI_Comm comm, const Teuchos::ParameterList& helmholtz, const Teuchos::ParameterList& poisson)
+    : impl_(std::make_unique<Impl>(comm, helmholtz, poisson)) {}
+LinearSystems::~LinearSystems() = default;
+
+void LinearSystems::setPattern(const MatrixPattern& pattern, const ColumnsView& coordinates, int pin_row) {
+  Impl& I = *impl_;
+  I.pattern = pattern;
+  pin_row_ = pin_row;
+  const auto INV = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  const int n = pattern.n_rows;
+  Kokkos::View<const GO*, map_t::device_type> owned(pattern.column_gids.data(), n);
+  Kokkos::View<const GO*, map_t::device_type> cols(pattern.column_gids.data(), n + pattern.n_remote);
+  I.row_map = Teuchos::rcp(new map_t(INV, owned, 0, I.tcomm));
+  I.col_map = Teuchos::rcp(new map_t(INV, cols, 0, I.tcomm));
+  // the halo knows every ghost's owner: the Import needs no directory lookup
+  auto owners = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pattern.remote_owner);
+  Teuchos::Array<int> remote_pids(owners.data(), owners.data() + pattern.n_remote);
+  I.importer = Teuchos::rcp(new import_t(I.row_map, I.col_map, remote_pids));
+  graph_t::local_graph_device_type local(pattern.entries, pattern.row_map);
+  I.graph = Teuchos::rcp(new graph_t(local, I.row_map, I.col_map, I.row_map, I.row_map, I.importer, Teuchos::null));
+  for (System* s : {&I.helmholtz, &I.poisson}) {
+    matrix_t::local_matrix_device_type::values_type values("Isph::LinearSystems::values", pattern.entries.extent(0));
+    s->A = Teuchos::rcp(new matrix_t(I.graph, values));
+    s->A->fillComplete();
+    s->new_pattern = true;
+    s->problem = Teuchos::null;
+    s->b = Teuchos::null;
+  }
+  I.coordinates = Teuchos::rcp(new mv_t(I.row_map, coordinates.extent(1), false));
+  copyIn(coordinates, *I.coordinates);
+}
+
+namespace {
+/// values(slot k) = scale * rows(k), then + shift on the diagonal; the pinned row becomes identity.
+void fillValues(matrix_t& A, const MatrixPattern& p, const Kokkos::View<const double*, MemSpace>& rows, double scale, double shift, int pin) {
+  A.resumeFill();
+  {
+    auto local = A.getLocalMatrixDevice();
+    const auto values = local.values;
+    const auto slot = p.slot;
+    const auto diag = p.diag;
+    const auto row_map = p.row_map;
+    Kokkos::parallel_for("Isph::LinearSystems::fill", Kokkos::RangePolicy<ExecSpace>(0, p.n_rows), KOKKOS_LAMBDA(int i) {
+      for (size_t k = row_map(i); k < row_map(i + 1); ++k) values(slot(k)) = i == pin ? 0.0 : scale * rows(k);
+      values(diag(i)) += i == pin ? 1.0 : shift;
+    });
+    Kokkos::fence();
+  }
+  auto params = Teuchos::parameterList();
+  params->set("No Nonlocal Changes", true);
+  A.fillComplete(params);
+}
+} // namespace
+
+void LinearSystems::fillHelmholtz(const Kokkos::View<const double*, MemSpace>& rows, double c) {
+  fillValues(*impl_->helmholtz.A, impl_->pattern, rows, -c, 1.0, -1);
+}
+void LinearSystems::fillPoisson(const Kokkos::View<const double*, MemSpace>& rows) {
+  fillValues(*impl_->poisson.A, impl_->pattern, rows, -1.0, 0.0, pin_row_);
+}
+
+void LinearSystems::applyHelmholtz(const ColumnsView& x, const ColumnsView& y) {
+  System& s = impl_->helmholtz;
+  const int m = static_cast<int>(x.extent(1));
+  if (s.b.is_null() || static_cast<int>(s.b->getNumVectors()) != m) {
+    s.b = Teuchos::rcp(new mv_t(s.A->getRowMap(), m, false));
+    s.x = Teuchos::rcp(new mv_t(s.A->getRowMap(), m, false));
+    s.problem = Teuchos::null;
+  }
+  copyIn(x, *s.x);
+  s.A->apply(*s.x, *s.b);
+  copyOut(*s.b, y);
+}
+
+SolveStats LinearSystems::solveHelmholtz(const ColumnsView& b, const ColumnsView& x) { return impl_->helmholtz.solve(b, x, impl_->coordinates); }
+
+SolveStats LinearSystems::solvePoisson(const ColumnsView& b, const ColumnsView& x) {
+  if (pin_row_ >= 0) {  // the pinned row's equation is delta p = 0
+    const int pin = pin_row_;
+    Kokkos::parallel_for("Isph::LinearSystems::pin", Kokkos::RangePolicy<ExecSpace>(0, 1), KOKKOS_LAMBDA(int) {
+      for (size_t c = 0; c < b.extent(1); ++c) b(pin, c) = 0.0;
+    });
+  }
+  return impl_->poisson.solve(b, x, impl_->coordinates);
+}
+
+std::string LinearSystems::poissonHierarchySummary() const {
+  std::ostringstream s;
+  const auto& A = impl_->poisson.A;
+  if (!A.is_null()) s << "rows " << A->getGlobalNumRows() << ", nonzeros " << A->getGlobalNumEntries();
+  return s.str();
+}
+
+} // namespace Isph
