@@ -4,10 +4,14 @@
 namespace Isph {
 
 std::unique_ptr<Scene> makeOperatorsScene();
+std::unique_ptr<Scene> makeTaylorGreenScene();
+std::unique_ptr<Scene> makeAbcScene();
 
 const std::map<std::string, SceneFactory>& sceneRegistry() {
   static const std::map<std::string, SceneFactory> registry{
       {"operators", makeOperatorsScene},
+      {"taylor_green_2d", makeTaylorGreenScene},
+      {"abc_3d", makeAbcScene},
   };
   return registry;
 }

@@ -15,6 +15,7 @@ add_library(isph_core
   Deck.cpp
   ExchangePlan.cpp
   LinearSystems.cpp
+  ParticleOutput.cpp
   Partitioner.cpp)
 add_dependencies(isph_core isph_build_info)
 target_include_directories(isph_core PUBLIC ${PROJECT_SOURCE_DIR} ${Trilinos_TPL_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})

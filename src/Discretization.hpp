@@ -37,6 +37,8 @@ public:
   }
 
   double cutoff() const { return w_.radius() + skin_; }
+  /// Takes effect at the next rebuild().
+  void setSkin(double skin) { skin_ = skin; }
   const Kernel& kernel() const { return w_; }
   const Halo<Dim>& halo() const { return halo_; }
   const NeighborList<MemSpace>& neighbors() const { return list_; }

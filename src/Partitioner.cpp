@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Partitioner.hpp"
+#include <stdexcept>
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Zoltan2_BasicVectorAdapter.hpp>
 #include <Zoltan2_PartitioningProblem.hpp>
@@ -7,7 +8,9 @@
 
 namespace Isph {
 
-template <int Dim> Kokkos::View<int*, MemSpace> partition(MPI_Comm comm, const Particles<Dim>& P, const PartitionOptions& options) {
+template <int Dim> Kokkos::View<int*, MemSpace> Partitioner<Dim>::partition(const Particles<Dim>& P) {
+  MPI_Comm comm = comm_;
+  const PartitionOptions& options = options_;
   int nranks = 0;
   MPI_Comm_size(comm, &nranks);
   const int n = P.n_owned;
@@ -31,6 +34,7 @@ template <int Dim> Kokkos::View<int*, MemSpace> partition(MPI_Comm comm, const P
   params.set("imbalance_tolerance", options.imbalance_tolerance);
   params.set("num_global_parts", nranks);
   params.set("partitioning_approach", std::string("partition"));
+  if (options.algorithm == "multijagged") params.set("mj_keep_part_boxes", true);
   const auto tcomm = Teuchos::rcp(new Teuchos::MpiComm<int>(comm));
   Zoltan2::PartitioningProblem<Adapter> problem(&adapter, &params, tcomm);
   problem.solve();
@@ -38,6 +42,51 @@ template <int Dim> Kokkos::View<int*, MemSpace> partition(MPI_Comm comm, const P
   auto dest_host = Kokkos::create_mirror_view(dest);
   for (int i = 0; i < n; ++i) dest_host(i) = static_cast<int>(parts[i]);
   Kokkos::deep_copy(dest, dest_host);
+  // keep the parts' boxes (multi-jagged gives them; other algorithms leave assign() unavailable)
+  boxes_ = decltype(boxes_)();
+  if (options.algorithm == "multijagged") {
+    const auto boxes = problem.getSolution().getPartBoxesView();
+    decltype(boxes_) b("Isph::Partition::boxes", nranks);
+    auto hb = Kokkos::create_mirror_view(b);
+    for (const auto& box : boxes) {
+      const int q = static_cast<int>(box.getpId());
+      for (int d = 0; d < Dim; ++d) {
+        hb(q, 0, d) = box.getlmins()[d];
+        hb(q, 1, d) = box.getlmaxs()[d];
+      }
+    }
+    Kokkos::deep_copy(b, hb);
+    boxes_ = b;
+  }
+  return dest;
+}
+
+template <int Dim> Kokkos::View<int*, MemSpace> Partitioner<Dim>::assign(const Particles<Dim>& P) const {
+  if (!hasBoxes()) throw std::logic_error("Isph::Partitioner::assign needs a multi-jagged partition first");
+  const int n = P.n_owned, nranks = static_cast<int>(boxes_.extent(0));
+  Kokkos::View<int*, MemSpace> dest(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Partition::assign"), n);
+  const auto x = P.x;
+  const auto boxes = boxes_;
+  int rank = 0;
+  MPI_Comm_rank(comm_, &rank);
+  Kokkos::parallel_for("Isph::Partition::assign", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+    int best = rank;
+    double best_d2 = 1e300;
+    for (int k = 0; k < nranks && best_d2 > 0.0; ++k) {
+      const int q = (rank + k) % nranks;  // own box first: most particles stay
+      double d2 = 0.0;
+      for (int d = 0; d < Dim; ++d) {
+        const double lo = boxes(q, 0, d), hi = boxes(q, 1, d), v = x(i, d);
+        const double e = v < lo ? lo - v : (v > hi ? v - hi : 0.0);
+        d2 += e * e;
+      }
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = q;
+      }
+    }
+    dest(i) = best;
+  });
   return dest;
 }
 
@@ -50,7 +99,7 @@ double loadImbalance(MPI_Comm comm, int n_owned) {
   return total > 0 ? static_cast<double>(most) * nranks / static_cast<double>(total) : 1.0;
 }
 
-template Kokkos::View<int*, MemSpace> partition<2>(MPI_Comm, const Particles<2>&, const PartitionOptions&);
-template Kokkos::View<int*, MemSpace> partition<3>(MPI_Comm, const Particles<3>&, const PartitionOptions&);
+template class Partitioner<2>;
+template class Partitioner<3>;
 
 } // namespace Isph

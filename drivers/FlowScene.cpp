@@ -1,0 +1,391 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Scenes taylor_green_2d and abc_3d: periodic flows with exact solutions, run with the implicit
+// projection solver; every run reports its error against the exact solution and its cost.
+#include "Scene.hpp"
+#include <kernels/WendlandC2.hpp>
+#include <kernels/WendlandC4.hpp>
+#include <src/AnalyticFlows.hpp>
+#include <src/BuildInfo.hpp>
+#include <src/Deck.hpp>
+#include <src/LatticeParticles.hpp>
+#include <src/ParticleOutput.hpp>
+#include <src/ProjectionSolver.hpp>
+#include <src/Yaml.hpp>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sys/stat.h>
+
+namespace Isph::Detail {
+struct FlowSums {  // error sums over owned particles
+  double du2 = 0, u2 = 0, dp2 = 0, p = 0, pe = 0, count = 0, ke = 0;
+  KOKKOS_INLINE_FUNCTION FlowSums& operator+=(const FlowSums& o) {
+    du2 += o.du2, u2 += o.u2, dp2 += o.dp2, p += o.p, pe += o.pe, count += o.count, ke += o.ke;
+    return *this;
+  }
+  KOKKOS_INLINE_FUNCTION void operator+=(const volatile FlowSums& o) volatile {
+    du2 += o.du2, u2 += o.u2, dp2 += o.dp2, p += o.p, pe += o.pe, count += o.count, ke += o.ke;
+  }
+};
+} // namespace Isph::Detail
+
+template <> struct Kokkos::reduction_identity<Isph::Detail::FlowSums> {
+  KOKKOS_FORCEINLINE_FUNCTION static Isph::Detail::FlowSums sum() { return {}; }
+};
+
+namespace Isph {
+
+namespace {
+
+using Detail::FlowSums;
+
+struct FlowSettings {
+  int resolution, progress_every, output_every;
+  double perturbation, h_over_dx, skin, viscosity, density, amplitude, time_end, dt, cfl, theta, shifting, imbalance;
+  std::string kernel, rebuild;
+};
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw DeckError(message);
+}
+
+FlowSettings checkedSettings(const Teuchos::ParameterList& d) {
+  FlowSettings s;
+  s.resolution = d.get<int>("resolution");
+  s.perturbation = d.get<double>("perturbation");
+  s.kernel = d.sublist("kernel").get<std::string>("name");
+  s.h_over_dx = d.sublist("kernel").get<double>("h_over_dx");
+  s.skin = d.sublist("neighbors").get<double>("skin");
+  s.rebuild = d.sublist("neighbors").get<std::string>("rebuild");
+  s.viscosity = d.sublist("fluid").get<double>("viscosity");
+  s.density = d.sublist("fluid").get<double>("density");
+  s.amplitude = d.sublist("flow").get<double>("amplitude");
+  s.time_end = d.sublist("time").get<double>("end");
+  s.dt = d.sublist("time").get<double>("dt");
+  s.cfl = d.sublist("time").get<double>("cfl");
+  s.theta = d.sublist("time").get<double>("theta");
+  s.shifting = d.sublist("shifting").get<double>("coefficient");
+  s.imbalance = d.sublist("partition").get<double>("imbalance");
+  s.progress_every = d.sublist("progress").get<int>("every");
+  s.output_every = d.sublist("output").get<int>("every");
+  require(s.resolution >= 8, "resolution must be at least 8 particles per side, got " + std::to_string(s.resolution));
+  require(s.perturbation >= 0.0 && s.perturbation <= 0.5, "perturbation must be in [0, 0.5] spacings");
+  require(s.kernel == "wendland_c2" || s.kernel == "wendland_c4", "kernel.name must be wendland_c2 or wendland_c4, got '" + s.kernel + "'");
+  require(s.h_over_dx >= 1.0 && s.h_over_dx <= 4.0, "kernel.h_over_dx must be in [1, 4] spacings");
+  require(s.skin >= 0.0, "neighbors.skin must be >= 0 spacings");
+  require(s.rebuild == "skin" || s.rebuild == "every_step", "neighbors.rebuild must be skin or every_step, got '" + s.rebuild + "'");
+  require(s.rebuild == "every_step" || s.skin > 0.0, "neighbors.rebuild: skin needs neighbors.skin > 0");
+  require(s.viscosity > 0.0, "fluid.viscosity must be > 0");
+  require(s.density > 0.0, "fluid.density must be > 0");
+  require(std::isfinite(s.amplitude) && s.amplitude > 0.0, "flow.amplitude must be > 0");
+  require(s.time_end > 0.0, "time.end must be > 0");
+  require(s.dt >= 0.0, "time.dt must be >= 0 (0: from time.cfl)");
+  require(s.dt > 0.0 || s.cfl > 0.0, "time.cfl must be > 0 when time.dt is 0");
+  require(s.theta >= 0.5 && s.theta <= 1.0, "time.theta must be in [0.5, 1] (1/2: Crank-Nicolson, 1: backward Euler)");
+  require(s.shifting >= 0.0 && s.shifting <= 0.5, "shifting.coefficient must be in [0, 0.5]");
+  require(s.imbalance >= 1.0, "partition.imbalance must be >= 1");
+  require(s.progress_every >= 0 && s.output_every >= 0, "progress.every and output.every must be >= 0");
+  const double cutoff = (2.0 * s.h_over_dx + s.skin) * 2.0 * M_PI / s.resolution;
+  require(2.0 * cutoff <= 2.0 * M_PI, "kernel support plus skin must not exceed half the periodic box: raise resolution");
+  return s;
+}
+
+Teuchos::ParameterList solverDefaults(const std::string& solver) {
+  Teuchos::ParameterList p;
+  p.set("solver", solver, "GMRES or CG (CG only for symmetric matrices)");
+  p.sublist("preconditioner").set("reuse", std::string("keep"),
+                                  "while the graph is unchanged: keep (the last hierarchy), refresh (MueLu reuse: type; needs a pattern with no exact zeros, i.e. no skin), or rebuild");
+  Teuchos::ParameterList& b = p.sublist("Belos");
+  b.set("Convergence Tolerance", 1e-10);
+  b.set("Maximum Iterations", 500);
+  b.set("Num Blocks", 100);
+  b.set("Implicit Residual Scaling", std::string("Norm of RHS"));
+  b.set("Explicit Residual Scaling", std::string("Norm of RHS"));
+  Teuchos::ParameterList& m = p.sublist("MueLu");
+  m.set("verbosity", std::string("none"));
+  m.set("multigrid algorithm", std::string("sa"));
+  m.set("coarse: type", std::string("KLU2"));
+  m.set("coarse: max size", 500);
+  m.set("smoother: type", std::string("RELAXATION"));
+  m.sublist("smoother: params").set("relaxation: type", std::string("Symmetric Gauss-Seidel"));
+  m.set("reuse: type", std::string("RP"));
+  return p;
+}
+
+template <class Flow> Flow makeFlow(const FlowSettings& s);
+template <> TaylorGreen makeFlow<TaylorGreen>(const FlowSettings& s) { return {s.amplitude, s.viscosity, s.density}; }
+template <> AbcFlow makeFlow<AbcFlow>(const FlowSettings& s) { return {s.amplitude, s.amplitude, s.amplitude, s.viscosity, s.density}; }
+
+template <int Dim, class Flow> FlowSums flowSums(const Particles<Dim>& P, const Flow& flow, double t) {
+  FlowSums out;
+  const auto x = P.x, u = P.u;
+  const auto p = P.p, V = P.volume;
+  Kokkos::parallel_reduce("Isph::Flow::errors", Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i, FlowSums& a) {
+    double xi[Dim], ue[Dim];
+    for (int d = 0; d < Dim; ++d) xi[d] = x(i, d);
+    flow.velocity(xi, t, ue);
+    const double pe = flow.pressure(xi, t);
+    for (int d = 0; d < Dim; ++d) {
+      a.du2 += (u(i, d) - ue[d]) * (u(i, d) - ue[d]);
+      a.u2 += ue[d] * ue[d];
+      a.ke += 0.5 * u(i, d) * u(i, d);  // times |box| / N below: equal weights, so the check cannot see volumes change
+    }
+    a.p += p(i);
+    a.pe += pe;
+    a.count += 1.0;
+  }, Kokkos::Sum<FlowSums>(out));
+  MPI_Allreduce(MPI_IN_PLACE, &out, 7, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return out;
+}
+
+struct FlowErrors {
+  double velocity_rms, velocity_max, pressure_rms, velocity_rms_relative, kinetic_energy;
+};
+
+template <int Dim, class Flow> FlowErrors flowErrors(MPI_Comm comm, const Particles<Dim>& P, const Flow& flow, double t) {
+  const FlowSums s = flowSums(P, flow, t);
+  const double p_mean = s.p / s.count, pe_mean = s.pe / s.count;
+  double dp2 = 0.0, dumax = 0.0;
+  const auto x = P.x, u = P.u;
+  const auto p = P.p;
+  Kokkos::parallel_reduce("Isph::Flow::pressureError", Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i, double& a) {
+    double xi[Dim];
+    for (int d = 0; d < Dim; ++d) xi[d] = x(i, d);
+    const double e = (p(i) - p_mean) - (flow.pressure(xi, t) - pe_mean);
+    a += e * e;
+  }, dp2);
+  Kokkos::parallel_reduce("Isph::Flow::velocityMax", Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i, double& a) {
+    double xi[Dim], ue[Dim], e2 = 0.0;
+    for (int d = 0; d < Dim; ++d) xi[d] = x(i, d);
+    flow.velocity(xi, t, ue);
+    for (int d = 0; d < Dim; ++d) e2 += (u(i, d) - ue[d]) * (u(i, d) - ue[d]);
+    a = Kokkos::Experimental::fmax(a, e2);
+  }, Kokkos::Max<double>(dumax));
+  MPI_Allreduce(MPI_IN_PLACE, &dp2, 1, MPI_DOUBLE, MPI_SUM, comm);
+  MPI_Allreduce(MPI_IN_PLACE, &dumax, 1, MPI_DOUBLE, MPI_MAX, comm);
+  const double rms = std::sqrt(s.du2 / s.count);
+  return {rms, std::sqrt(dumax), std::sqrt(dp2 / s.count), rms / std::sqrt(s.u2 / s.count), s.ke * std::pow(2.0 * M_PI, Dim) / s.count};
+}
+
+template <class Flow, class Kernel>
+int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, const Teuchos::ParameterList& deck, const RunOptions& options) {
+  constexpr int Dim = Flow::dim;
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &ranks);
+  const double t_start = MPI_Wtime();
+  const Flow flow = makeFlow<Flow>(s);
+  const double L = 2.0 * M_PI, dx = L / s.resolution;
+  Box<Dim> box;
+  Kokkos::Array<int, Dim> cells;
+  for (int d = 0; d < Dim; ++d) {
+    box.lo[d] = 0.0;
+    box.hi[d] = L;
+    box.periodic[d] = true;
+    cells[d] = s.resolution;
+  }
+  const Kernel w(s.h_over_dx * dx);
+  const double dt_wanted = s.dt > 0.0 ? s.dt : s.cfl * dx / flow.speed();
+  const int steps = std::max(1, static_cast<int>(std::ceil(s.time_end / dt_wanted - 1e-9)));
+  const double dt = s.time_end / steps;  // land exactly on time.end
+
+  PhaseTimer timer(projectionPhases());
+  Particles<Dim> P = makeLatticeParticles<Dim>(comm, box, cells, s.perturbation, 1, InitialLayout::Blocks);
+  {  // initial condition: the exact solution at t = 0
+    const auto x = P.x, u = P.u;
+    const auto p = P.p;
+    Kokkos::parallel_for("Isph::Flow::initial", Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i) {
+      double xi[Dim], ue[Dim];
+      for (int d = 0; d < Dim; ++d) xi[d] = x(i, d);
+      flow.velocity(xi, 0.0, ue);
+      for (int d = 0; d < Dim; ++d) u(i, d) = ue[d];
+      p(i) = flow.pressure(xi, 0.0);
+    });
+  }
+  ProjectionSettings ps;
+  ps.dt = dt;
+  ps.theta = s.theta;
+  ps.viscosity = s.viscosity;
+  ps.density = s.density;
+  ps.skin = s.skin * dx;
+  ps.rebuild_every_step = s.rebuild == "every_step";
+  ps.imbalance_threshold = s.imbalance;
+  ps.shifting = s.shifting;
+  ps.speed = flow.speed();
+  ps.singular_poisson = true;
+  const Teuchos::ParameterList& sol = deck.sublist("solver");
+  ProjectionSolver<Dim, Kernel> solver(comm, box, w, ps, sol.sublist("helmholtz"), sol.sublist("poisson"), std::move(P), timer);
+  std::unique_ptr<ParticleOutput<Dim>> output;
+  if (s.output_every > 0) {
+    require(!options.output_dir.empty(), "output.every > 0 needs --output DIR");
+    output = std::make_unique<ParticleOutput<Dim>>(comm, options.output_dir);
+    auto t = timer.time("output");
+    output->write(solver.particles(), 0, 0.0);
+  }
+
+  // the step loop
+  const double dt_explicit = 0.125 * w.h * w.h / s.viscosity;
+  double ke_previous = flowErrors(comm, solver.particles(), flow, 0.0).kinetic_energy, ke_initial = ke_previous;
+  bool ke_monotone = true, finite = true;
+  const double loop_start = MPI_Wtime();
+  for (int n = 1; n <= steps && !solver.failed(); ++n) {
+    solver.step();
+    {
+      auto t = timer.time("diagnostics");
+      const FlowSums f = flowSums(solver.particles(), flow, solver.time());
+      finite = std::isfinite(f.ke) && std::isfinite(f.p);
+      const double ke = f.ke * std::pow(2.0 * M_PI, Dim) / f.count;
+      ke_monotone = ke_monotone && ke <= ke_previous * (1.0 + 1e-12);
+      ke_previous = ke;
+    }
+    if (!finite) break;
+    if (output && (n % s.output_every == 0 || n == steps)) {
+      auto t = timer.time("output");
+      output->write(solver.particles(), n, solver.time());
+    }
+    if (rank == 0 && s.progress_every > 0 && (n % s.progress_every == 0 || n == steps)) {
+      const double el = MPI_Wtime() - loop_start;
+      std::fprintf(stderr, "isph %s: step %d/%d t=%.4g elapsed %.1fs ETA %.1fs | helmholtz %d it, poisson %d it\n", scene.c_str(), n, steps,
+                   solver.time(), el, el / n * (steps - n), solver.helmholtzIterations().max, solver.poissonIterations().max);
+    }
+  }
+  const double loop_s = MPI_Wtime() - loop_start;
+  const FlowErrors err = flowErrors(comm, solver.particles(), flow, solver.time());
+  long long n_local = solver.particles().n_owned, n_total = 0;
+  MPI_Allreduce(&n_local, &n_total, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  const auto phases = timer.reduce(comm);
+  const double total_s = MPI_Wtime() - t_start;
+
+  const bool converged = !solver.failed();
+  const bool complete = solver.steps() == steps;
+  YamlNode report;
+  YamlNode& r = report["isph"];
+  r["scene"] = scene;
+  r["dimension"] = Dim;
+  r["particles"] = n_total;
+  r["ranks"] = ranks;
+  r["threads"] = Kokkos::DefaultExecutionSpace().concurrency();
+  r["resolution"] = s.resolution;
+  r["steps"] = solver.steps();
+  r["dt"] = dt;
+  r["dt_over_explicit_viscous_limit"] = dt / dt_explicit;
+  r["cfl"] = dt * flow.speed() / dx;
+  r["time_end"] = solver.time();
+  r["reynolds"] = flow.speed() / s.viscosity;
+  YamlNode& e = r["error"];
+  e["velocity_rms"] = err.velocity_rms;
+  e["velocity_max"] = err.velocity_max;
+  e["pressure_rms"] = err.pressure_rms;
+  e["velocity_rms_relative"] = err.velocity_rms_relative;
+  e["reference"] = scene == "taylor_green_2d" ? "exact Taylor-Green vortex at the particles' positions (pressure: zero mean)"
+                                              : "exact decaying ABC flow at the particles' positions (pressure: zero mean)";
+  r["energy"]["initial"] = ke_initial;
+  r["energy"]["final"] = err.kinetic_energy;
+  r["energy"]["monotone_decay"] = ke_monotone;
+  r["divergence_after_projection"] = solver.divergenceAfterProjection();
+  YamlNode& tm = r["time"];
+  tm["total_s"] = total_s;
+  tm["step_loop_s"] = loop_s;
+  for (std::size_t k = 0; k < phases.size(); ++k) {
+    YamlNode& ph = tm["phases"][timer.names()[k]];
+    ph["min"] = phases[k].min;
+    ph["mean"] = phases[k].mean;
+    ph["max"] = phases[k].max;
+  }
+  for (auto [name, its] : {std::pair<const char*, const IterationCount*>{"helmholtz", &solver.helmholtzIterations()},
+                           {"poisson", &solver.poissonIterations()}}) {
+    YamlNode& sv = r["solver"][name];
+    sv["iterations"]["min"] = its->count ? its->min : 0;
+    sv["iterations"]["mean"] = its->mean();
+    sv["iterations"]["max"] = its->max;
+    sv["preconditioner_setup_s"] = its->setup_s;
+    sv["solve_s"] = its->solve_s;
+  }
+  r["neighbors"]["rebuilds"] = solver.rebuilds();
+  r["neighbors"]["repartitions"] = solver.repartitions();
+  r["fom"]["particle_steps_per_s"] = loop_s > 0 ? static_cast<double>(n_total) * solver.steps() / loop_s : 0.0;
+  r["fom"]["definition"] = "particles x steps / time.step_loop_s";
+  BuildInfo::describe(r["build"], ranks);
+  r["checks"]["solves_converged"] = converged ? "PASSED" : "FAILED";
+  r["checks"]["fields_finite"] = finite ? "PASSED" : "FAILED";
+  r["checks"]["all_steps_run"] = complete ? "PASSED" : "FAILED";
+  const bool valid = converged && finite && complete;
+  r["valid"] = valid;
+  if (!valid) r["failure"] = converged ? (finite ? "run stopped early" : "non-finite fields") : solver.failure();
+
+  if (rank == 0) {
+    if (!valid) std::fprintf(stderr, "isph %s: FAILED: %s\n", scene.c_str(), converged ? "non-finite fields" : solver.failure().c_str());
+    std::fprintf(stderr, "isph %s: %lld particles, %d steps, velocity error %.3e (relative %.3e), %.2f s\n", scene.c_str(), n_total, solver.steps(),
+                 err.velocity_rms, err.velocity_rms_relative, total_s);
+    const std::string text = report.str();
+    std::fputs(text.c_str(), stdout);
+    if (!options.output_dir.empty()) {
+      ::mkdir(options.output_dir.c_str(), 0755);
+      std::ofstream(options.output_dir + "/report.yaml") << text;
+      std::ofstream(options.output_dir + "/deck.yaml") << deckToYaml(deck);
+    }
+  }
+  return valid ? 0 : 1;
+}
+
+class FlowScene : public Scene {
+public:
+  FlowScene(std::string name, int dim, double viscosity, double time_end, int resolution)
+      : name_(std::move(name)), dim_(dim), viscosity_(viscosity), time_end_(time_end), resolution_(resolution) {}
+  std::string description() const override {
+    return dim_ == 2 ? "2D Taylor-Green vortex in the periodic box [0, 2 pi]^2, against its exact solution"
+                     : "3D decaying ABC (Beltrami) flow, A = B = C = flow.amplitude, in [0, 2 pi]^3, against its exact solution";
+  }
+  std::vector<std::string> freeSublists() const override { return {"Belos", "MueLu"}; }
+  Teuchos::ParameterList validParameters() const override {
+    Teuchos::ParameterList p("isph");
+    p.set("scene", name_, "scene name");
+    p.set("resolution", resolution_, "particles per side of the box [0, 2 pi]^d");
+    p.set("perturbation", 0.0, "random perturbation of the initial lattice, in spacings (0 to 0.5)");
+    p.sublist("kernel").set("name", std::string("wendland_c2"), "wendland_c2 or wendland_c4");
+    p.sublist("kernel").set("h_over_dx", 1.5, "smoothing length h in spacings (support 2h)");
+    p.sublist("neighbors").set("skin", 0.5, "extra search radius, in spacings; the list is rebuilt when a particle has moved skin/2");
+    p.sublist("neighbors").set("rebuild", std::string("skin"), "skin or every_step");
+    p.sublist("fluid").set("viscosity", viscosity_, "kinematic viscosity nu (length^2/time)");
+    p.sublist("fluid").set("density", 1.0, "density rho (mass/length^d)");
+    p.sublist("flow").set("amplitude", 1.0, dim_ == 2 ? "velocity amplitude U" : "A = B = C");
+    p.sublist("time").set("end", time_end_, "final time");
+    p.sublist("time").set("dt", 0.0, "time step; 0: from time.cfl");
+    p.sublist("time").set("cfl", 0.25, "dt = cfl dx / U when time.dt is 0");
+    p.sublist("time").set("theta", 0.5, "theta of the viscous term: 1/2 Crank-Nicolson, 1 backward Euler");
+    p.sublist("shifting").set("coefficient", 0.0, "Xu et al. particle shifting coefficient C (0: off; 0.01 to 0.1 typical)");
+    p.sublist("partition").set("imbalance", 1.2, "repartition with Zoltan2 when max/mean particles per rank exceeds this");
+    p.sublist("progress").set("every", 10, "a progress line on stderr every this many steps (0: none)");
+    p.sublist("output").set("every", 0, "HDF5 + XDMF particle output every this many steps (0: none; needs --output)");
+    p.sublist("solver").set("helmholtz", solverDefaults("GMRES"), "Helmholtz predictor: solver, preconditioner.reuse, Belos, MueLu");
+    p.sublist("solver").set("poisson", solverDefaults("GMRES"), "pressure-increment Poisson: solver, preconditioner.reuse, Belos, MueLu");
+    return p;
+  }
+  int run(MPI_Comm comm, const Teuchos::ParameterList& deck, const RunOptions& options) override {
+    const FlowSettings s = checkedSettings(deck);
+    for (const char* sys : {"helmholtz", "poisson"}) {
+      const auto& p = deck.sublist("solver").sublist(sys);
+      const std::string solver = p.get<std::string>("solver"), reuse = p.sublist("preconditioner").get<std::string>("reuse");
+      require(solver == "GMRES" || solver == "CG", std::string("solver.") + sys + ".solver must be GMRES or CG, got '" + solver + "'");
+      require(reuse == "refresh" || reuse == "keep" || reuse == "rebuild",
+              std::string("solver.") + sys + ".preconditioner.reuse must be refresh, keep or rebuild, got '" + reuse + "'");
+    }
+    const bool c4 = s.kernel == "wendland_c4";
+    if (dim_ == 2)
+      return c4 ? runFlow<TaylorGreen, WendlandC4<2>>(comm, name_, s, deck, options) : runFlow<TaylorGreen, WendlandC2<2>>(comm, name_, s, deck, options);
+    return c4 ? runFlow<AbcFlow, WendlandC4<3>>(comm, name_, s, deck, options) : runFlow<AbcFlow, WendlandC2<3>>(comm, name_, s, deck, options);
+  }
+
+private:
+  std::string name_;
+  int dim_;
+  double viscosity_, time_end_;
+  int resolution_;
+};
+
+} // namespace
+
+std::unique_ptr<Scene> makeTaylorGreenScene() { return std::make_unique<FlowScene>("taylor_green_2d", 2, 1.0, 0.5, 64); }
+std::unique_ptr<Scene> makeAbcScene() { return std::make_unique<FlowScene>("abc_3d", 3, 0.1, 1.0, 24); }
+
+} // namespace Isph

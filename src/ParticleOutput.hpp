@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \brief Particle output for ParaView: one HDF5 file per output step written collectively with
+/// parallel HDF5 (positions, velocity, pressure, gid, rank; 2D padded to 3 components), an XDMF
+/// file per step, and a temporal collection particles.xmf over all steps so far.
+#include "Particles.hpp"
+#include <mpi.h>
+#include <string>
+#include <vector>
+
+namespace Isph {
+
+/// Host-side arrays of this rank's owned particles, 3 components per vector.
+struct OutputFields {
+  std::vector<double> x, u, p;
+  std::vector<long long> gid;
+  std::vector<int> rank;
+};
+
+/// Writes `fields` of every rank into `path` (collective); returns the global particle count.
+long long writeParticleFile(MPI_Comm comm, const std::string& path, const OutputFields& fields, double time);
+/// particles_<step>.xmf and the collection particles.xmf (rank 0 only).
+void writeXdmf(const std::string& dir, const std::vector<std::pair<int, double>>& steps, const std::vector<long long>& counts);
+
+template <int Dim> class ParticleOutput {
+public:
+  ParticleOutput(MPI_Comm comm, std::string dir);
+  /// Output of the owned particles at this step (collective). Copies to the host: an output
+  /// step is allowed to.
+  void write(const Particles<Dim>& P, int step, double time) {
+    const int n = P.n_owned;
+    auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.x);
+    auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.u);
+    auto p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.p);
+    auto g = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.gid);
+    OutputFields f;
+    f.x.assign(3 * n, 0.0);
+    f.u.assign(3 * n, 0.0);
+    f.p.resize(n);
+    f.gid.resize(n);
+    f.rank.assign(n, rank_);
+    for (int i = 0; i < n; ++i) {
+      for (int d = 0; d < Dim; ++d) {
+        f.x[3 * i + d] = x(i, d);
+        f.u[3 * i + d] = u(i, d);
+      }
+      f.p[i] = p(i);
+      f.gid[i] = g(i);
+    }
+    const long long total = writeParticleFile(comm_, dir_ + "/particles_" + std::to_string(step) + ".h5", f, time);
+    steps_.emplace_back(step, time);
+    counts_.push_back(total);
+    if (rank_ == 0) writeXdmf(dir_, steps_, counts_);
+  }
+
+private:
+  MPI_Comm comm_;
+  std::string dir_;
+  int rank_ = 0;
+  std::vector<std::pair<int, double>> steps_;
+  std::vector<long long> counts_;
+};
+
+void makeOutputDirectory(MPI_Comm comm, const std::string& dir);
+
+template <int Dim> ParticleOutput<Dim>::ParticleOutput(MPI_Comm comm, std::string dir) : comm_(comm), dir_(std::move(dir)) {
+  MPI_Comm_rank(comm, &rank_);
+  makeOutputDirectory(comm, dir_);
+}
+
+} // namespace Isph

@@ -1,0 +1,386 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \brief The implicit ISPH time step (REFERENCES.md §2): theta-scheme Helmholtz predictor for all
+/// velocity components at once, pressure-increment Poisson solve, velocity correction, Lagrangian
+/// advection, optional shifting. One step() reads top to bottom in phase order, one timer per phase.
+///
+/// The step's operators are built where the particles are at t^{n+1/2} (x^n + dt/2 u^n), and the
+/// particles then move by dt (u^n + u^{n+1}) / 2: operators built at x^n would evaluate the
+/// pressure gradient and the viscous term half a step away along the trajectories, a first-order
+/// error in time that the projection cannot remove (measured: order 1.0 instead of 2 on the
+/// Taylor-Green vortex at fixed CFL).
+#include "Discretization.hpp"
+#include "LinearSystems.hpp"
+#include "Migration.hpp"
+#include "Partitioner.hpp"
+#include "PhaseTimer.hpp"
+#include <kernels/ParticleShift.hpp>
+#include <string>
+
+namespace Isph {
+
+struct ProjectionSettings {
+  double dt = 0.0;
+  double theta = 0.5;            ///< 1/2 Crank-Nicolson, 1 backward Euler
+  double viscosity = 1.0;        ///< kinematic, nu
+  double density = 1.0;          ///< rho
+  double skin = 0.0;             ///< neighbour-search skin (length)
+  bool rebuild_every_step = false;
+  double imbalance_threshold = 1.2;  ///< repartition when max/mean owned particles exceeds it
+  double shifting = 0.0;         ///< Xu et al. coefficient C (0: no shifting)
+  double speed = 1.0;            ///< velocity scale for the shifting amplitude U dt
+  bool singular_poisson = true;  ///< fully periodic: constant null space
+};
+
+struct IterationCount {
+  int min = 1 << 30, max = 0;
+  long long sum = 0, count = 0;
+  double setup_s = 0.0, solve_s = 0.0;
+  void add(const SolveStats& s) {
+    min = std::min(min, s.iterations);
+    max = std::max(max, s.iterations);
+    sum += s.iterations;
+    ++count;
+    setup_s += s.setup_seconds;
+    solve_s += s.solve_seconds;
+  }
+  double mean() const { return count ? static_cast<double>(sum) / count : 0.0; }
+};
+
+inline std::vector<std::string> projectionPhases() {
+  return {"repartition", "migrate", "neighbors", "halo", "correction", "helmholtz", "poisson", "projection", "advection", "diagnostics", "output"};
+}
+
+template <int Dim, class Kernel> class ProjectionSolver {
+public:
+  ProjectionSolver(MPI_Comm comm, const Box<Dim>& box, const Kernel& w, const ProjectionSettings& s, const Teuchos::ParameterList& helmholtz,
+                   const Teuchos::ParameterList& poisson, Particles<Dim> particles, PhaseTimer& timer)
+      : comm_(comm), box_(box), s_(s), P_(std::move(particles)), disc_(comm, box, w, s.skin), sys_(comm, helmholtz, poisson),
+        partitioner_(comm), timer_(timer) {
+    MPI_Comm_rank(comm, &rank_);
+    MPI_Comm_size(comm, &ranks_);
+    if (ranks_ > 1) {  // one rank has nothing to balance
+      auto t = timer_.time("repartition");
+      migrate(comm_, P_, Kokkos::View<const int*, MemSpace>(partitioner_.partition(P_)));
+    }
+  }
+
+  /// One time step, phases in order.
+  void step() {
+    // 1. neighbours: a new halo, list and matrix pattern when the skin is used up; else the
+    //    ghosts follow their owners
+    if (rebuildDue()) rebuild();
+    {
+      auto t = timer_.time("advection");
+      moveToMidpoint();
+    }
+    {
+      auto t = timer_.time("halo");
+      disc_.halo().update(P_.x, true);
+    }
+    // 2. volumes, correction tensors and the Laplacian's rows at the current positions
+    {
+      auto t = timer_.time("correction");
+      disc_.refresh(P_);
+      disc_.laplacianRows(P_, rows_);
+    }
+    // 3. Helmholtz predictor: (I - theta dt nu L) u* = (I + (1 - theta) dt nu L) u^n - dt/rho grad p^n
+    {
+      auto t = timer_.time("helmholtz");
+      predict();
+    }
+    // 4. pressure increment: -L dp = -(rho/dt) div u*
+    {
+      auto t = timer_.time("poisson");
+      pressureIncrement();
+    }
+    // 5. correction: u^{n+1} = u* - dt/rho grad dp, p^{n+1} = p^n + dp
+    {
+      auto t = timer_.time("projection");
+      correct();
+    }
+    // 6. advection x^{n+1} = x^n + dt (u^n + u^{n+1}) / 2, then shifting
+    {
+      auto t = timer_.time("advection");
+      advect();
+    }
+    time_ += s_.dt;
+    ++steps_;
+  }
+
+  Particles<Dim>& particles() { return P_; }
+  const Discretization<Dim, Kernel>& discretization() const { return disc_; }
+  double time() const { return time_; }
+  int steps() const { return steps_; }
+  int rebuilds() const { return rebuilds_; }
+  int repartitions() const { return repartitions_; }
+  const IterationCount& helmholtzIterations() const { return helmholtz_its_; }
+  const IterationCount& poissonIterations() const { return poisson_its_; }
+  bool failed() const { return !failure_.empty(); }
+  const std::string& failure() const { return failure_; }
+  /// Largest |div u| after the last projection, relative to |u|_max / h (a diagnostic).
+  double divergenceAfterProjection() const { return divergence_; }
+
+private:
+  using Policy = Kokkos::RangePolicy<ExecSpace>;
+
+  /// The list must hold every pair within the support at the step's midpoint positions.
+  bool rebuildDue() const { return steps_ == 0 || s_.rebuild_every_step || 2.0 * (max_displacement_ + 0.5 * s_.dt * max_speed_) >= skin_; }
+
+  void moveToMidpoint() {
+    const double half_dt = 0.5 * s_.dt;
+    const auto x = P_.x, u = P_.u;
+    const auto x_old = x_old_;
+    Kokkos::parallel_for("Isph::Projection::midpoint", Policy(0, P_.n_owned), KOKKOS_LAMBDA(int i) {
+      for (int d = 0; d < Dim; ++d) {
+        x_old(i, d) = x(i, d);
+        x(i, d) += half_dt * u(i, d);
+      }
+    });
+  }
+
+  void rebuild() {
+    ++rebuilds_;
+    wrapIntoBox();
+    if (ranks_ > 1 && steps_ > 0) {
+      if (loadImbalance(comm_, P_.n_owned) > s_.imbalance_threshold) {
+        auto t = timer_.time("repartition");
+        ++repartitions_;
+        migrate(comm_, P_, Kokkos::View<const int*, MemSpace>(partitioner_.partition(P_)));
+      } else {
+        auto t = timer_.time("migrate");  // particles that crossed into another rank's box
+        migrate(comm_, P_, Kokkos::View<const int*, MemSpace>(partitioner_.assign(P_)));
+      }
+    }
+    auto t = timer_.time("neighbors");
+    if (steps_ == 0) max_speed_ = maxSpeed();
+    // room for the half step to the midpoint, whatever the configured skin
+    skin_ = std::max(s_.skin, 1.1 * s_.dt * max_speed_);
+    disc_.setSkin(skin_);
+    disc_.rebuild(P_);
+    const int n = P_.n_owned;
+    const auto pattern = makeMatrixPattern(P_, disc_.neighbors(), rank_);
+    allocateWork(n, disc_.neighbors().numPairs());
+    const auto x = P_.x;
+    const auto coords = coords_;
+    const auto x_ref = x_ref_;
+    Kokkos::parallel_for("Isph::Projection::reference", Policy(0, n), KOKKOS_LAMBDA(int i) {
+      for (int d = 0; d < Dim; ++d) coords(i, d) = x_ref(i, d) = x(i, d);
+    });
+    sys_.setPattern(pattern, coords_, s_.singular_poisson ? findGid(0) : -1);
+    max_displacement_ = 0.0;
+  }
+
+  void predict() {
+    const int n = P_.n_owned;
+    const double dt = s_.dt, theta = s_.theta, dt_rho = s_.dt / s_.density;
+    disc_.halo().update(P_.p);
+    disc_.gradient(P_, P_.p, grad_);
+    sys_.fillHelmholtz(rows_, theta * dt * s_.viscosity);
+    const auto u = P_.u;
+    const auto un = un_, rhs = rhs_, us = ustar_cols_, au = au_;
+    const auto grad = grad_;
+    Kokkos::parallel_for("Isph::Projection::un", Policy(0, n), KOKKOS_LAMBDA(int i) {
+      for (int d = 0; d < Dim; ++d) us(i, d) = un(i, d) = u(i, d);  // u^n is also the initial guess
+    });
+    // (I + (1 - theta) c L) u = u + ((1 - theta) / theta) (u - A_H u), with A_H = I - theta c L
+    const double r = (1.0 - theta) / theta;
+    if (r > 0.0) sys_.applyHelmholtz(un_, au_);
+    Kokkos::parallel_for("Isph::Projection::helmholtzRhs", Policy(0, n), KOKKOS_LAMBDA(int i) {
+      for (int d = 0; d < Dim; ++d) rhs(i, d) = un(i, d) + (r > 0.0 ? r * (un(i, d) - au(i, d)) : 0.0) - dt_rho * grad(i, d);
+    });
+    record(sys_.solveHelmholtz(rhs_, ustar_cols_), helmholtz_its_, "Helmholtz");
+  }
+
+  void pressureIncrement() {
+    const int n = P_.n_owned;
+    const auto us = ustar_, usc = ustar_cols_;
+    Kokkos::parallel_for("Isph::Projection::ustar", Policy(0, n), KOKKOS_LAMBDA(int i) {
+      for (int d = 0; d < Dim; ++d) us(i, d) = usc(i, d);
+    });
+    disc_.halo().update(ustar_);
+    disc_.divergence(P_, ustar_, div_);
+    const double scale = -s_.density / s_.dt;
+    const auto div = div_;
+    const auto b = b_;
+    const auto dp = dp_cols_;
+    Kokkos::parallel_for("Isph::Projection::poissonRhs", Policy(0, n), KOKKOS_LAMBDA(int i) {
+      b(i, 0) = scale * div(i);
+      dp(i, 0) = 0.0;
+    });
+    // closer to the range of a singular operator (its left null vector is nearly the volumes)
+    if (s_.singular_poisson) removeWeightedMean(Kokkos::subview(b_, Kokkos::ALL(), 0));
+    sys_.fillPoisson(rows_);
+    record(sys_.solvePoisson(b_, dp_cols_), poisson_its_, "Poisson");
+  }
+
+  void correct() {
+    const int n = P_.n_owned;
+    const auto dp = dp_;
+    const auto dpc = dp_cols_;
+    const auto p = P_.p;
+    Kokkos::parallel_for("Isph::Projection::dp", Policy(0, n), KOKKOS_LAMBDA(int i) {
+      dp(i) = dpc(i, 0);
+      p(i) += dpc(i, 0);
+    });
+    disc_.halo().update(dp_);
+    disc_.gradient(P_, dp_, grad_);
+    const double dt_rho = s_.dt / s_.density;
+    const auto u = P_.u;
+    const auto us = ustar_cols_;
+    const auto grad = grad_;
+    Kokkos::parallel_for("Isph::Projection::correct", Policy(0, n), KOKKOS_LAMBDA(int i) {
+      for (int d = 0; d < Dim; ++d) u(i, d) = us(i, d) - dt_rho * grad(i, d);
+    });
+    if (s_.singular_poisson) removeWeightedMean(P_.p);  // report pressure with zero mean
+    disc_.halo().update(P_.u);
+    disc_.divergence(P_, P_.u, div_);
+    double dmax = 0.0;
+    const auto div = div_;
+    Kokkos::parallel_reduce("Isph::Projection::divergence", Policy(0, n), KOKKOS_LAMBDA(int i, double& m) {
+      m = Kokkos::Experimental::fmax(m, Kokkos::Experimental::fabs(div(i)));
+    }, Kokkos::Max<double>(dmax));
+    MPI_Allreduce(MPI_IN_PLACE, &dmax, 1, MPI_DOUBLE, MPI_MAX, comm_);
+    max_speed_ = maxSpeed();
+    divergence_ = max_speed_ > 0.0 ? dmax * disc_.kernel().h / max_speed_ : 0.0;
+  }
+
+  double maxSpeed() const {
+    const auto u = P_.u;
+    double m = 0.0;
+    Kokkos::parallel_reduce("Isph::Projection::speed", Policy(0, P_.n_owned), KOKKOS_LAMBDA(int i, double& a) {
+      double s = 0.0;
+      for (int d = 0; d < Dim; ++d) s += u(i, d) * u(i, d);
+      a = Kokkos::Experimental::fmax(a, s);
+    }, Kokkos::Max<double>(m));
+    MPI_Allreduce(MPI_IN_PLACE, &m, 1, MPI_DOUBLE, MPI_MAX, comm_);
+    return std::sqrt(m);
+  }
+
+  void advect() {
+    const int n = P_.n_owned;
+    const double half_dt = 0.5 * s_.dt;
+    const auto x = P_.x, u = P_.u;
+    const auto un = un_, x_ref = x_ref_, x_old = x_old_;
+    Kokkos::parallel_for("Isph::Projection::advect", Policy(0, n), KOKKOS_LAMBDA(int i) {
+      for (int d = 0; d < Dim; ++d) x(i, d) = x_old(i, d) + half_dt * (un(i, d) + u(i, d));
+    });
+    if (s_.shifting > 0.0) {
+      disc_.halo().update(P_.x, true);
+      shiftParticles(ExecSpace(), disc_.neighborhood(), s_.shifting * s_.speed * s_.dt, shift_);
+      // fields follow the shift to first order: phi += dr . grad phi (gradients before the move)
+      disc_.halo().update(P_.p);
+      disc_.gradient(P_, P_.p, grad_);
+      const auto shift = shift_, grad = grad_;
+      const auto p = P_.p;
+      Kokkos::parallel_for("Isph::Projection::shiftPressure", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < Dim; ++d) p(i) += shift(i, d) * grad(i, d);
+      });
+      for (int c = 0; c < Dim; ++c) {
+        const auto comp = comp_;
+        Kokkos::parallel_for("Isph::Projection::shiftComponent", Policy(0, P_.size()), KOKKOS_LAMBDA(int i) { comp(i) = u(i, c); });
+        disc_.gradient(P_, comp_, grad_);
+        Kokkos::parallel_for("Isph::Projection::shiftVelocity", Policy(0, n), KOKKOS_LAMBDA(int i) {
+          for (int d = 0; d < Dim; ++d) u(i, c) += shift(i, d) * grad(i, d);
+        });
+      }
+      Kokkos::parallel_for("Isph::Projection::shiftMove", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < Dim; ++d) x(i, d) += shift(i, d);
+      });
+    }
+    double m = 0.0;
+    Kokkos::parallel_reduce("Isph::Projection::displacement", Policy(0, n), KOKKOS_LAMBDA(int i, double& a) {
+      double s = 0.0;
+      for (int d = 0; d < Dim; ++d) s += (x(i, d) - x_ref(i, d)) * (x(i, d) - x_ref(i, d));
+      a = Kokkos::Experimental::fmax(a, s);
+    }, Kokkos::Max<double>(m));
+    MPI_Allreduce(MPI_IN_PLACE, &m, 1, MPI_DOUBLE, MPI_MAX, comm_);
+    max_displacement_ = std::sqrt(m);
+  }
+
+  void record(const SolveStats& s, IterationCount& count, const char* what) {
+    count.add(s);
+    if (!s.converged && failure_.empty())
+      failure_ = std::string(what) + " solve did not converge at step " + std::to_string(steps_ + 1) + " (" + std::to_string(s.iterations) +
+                 " iterations, achieved tolerance " + std::to_string(s.achieved_tolerance) + ")";
+  }
+
+  /// f -= sum V f / sum V over the owned particles of all ranks.
+  template <class View> void removeWeightedMean(const View& f) {
+    const int n = P_.n_owned;
+    const auto V = P_.volume;
+    double local[2] = {0.0, 0.0};
+    Kokkos::parallel_reduce("Isph::Projection::mean", Policy(0, n), KOKKOS_LAMBDA(int i, double& a) { a += V(i) * f(i); }, local[0]);
+    Kokkos::parallel_reduce("Isph::Projection::volume", Policy(0, n), KOKKOS_LAMBDA(int i, double& a) { a += V(i); }, local[1]);
+    double global[2];
+    MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, comm_);
+    const double mean = global[0] / global[1];
+    Kokkos::parallel_for("Isph::Projection::removeMean", Policy(0, n), KOKKOS_LAMBDA(int i) { f(i) -= mean; });
+  }
+
+  void wrapIntoBox() {
+    const Box<Dim> box = box_;
+    const auto x = P_.x;
+    Kokkos::parallel_for("Isph::Projection::wrap", Policy(0, P_.n_owned), KOKKOS_LAMBDA(int i) {
+      for (int d = 0; d < Dim; ++d)
+        if (box.periodic[d]) {
+          const double L = box.length(d);
+          double v = x(i, d);
+          v -= L * Kokkos::Experimental::floor((v - box.lo[d]) / L);
+          x(i, d) = v < box.hi[d] ? v : box.lo[d];
+        }
+    });
+  }
+
+  /// Local index of a global id on this rank, or -1 (a reduction, no host copy of the ids).
+  int findGid(GO g) const {
+    const auto gid = P_.gid;
+    int found = -1;
+    Kokkos::parallel_reduce("Isph::Projection::findGid", Policy(0, P_.n_owned), KOKKOS_LAMBDA(int i, int& a) {
+      if (gid(i) == g) a = i > a ? i : a;
+    }, Kokkos::Max<int>(found));
+    return found;
+  }
+
+  void allocateWork(int n, size_t pairs) {
+    if (static_cast<int>(un_.extent(0)) != n) {
+      un_ = ColumnsView("Isph::Projection::un", n, Dim);
+      rhs_ = ColumnsView("Isph::Projection::rhs", n, Dim);
+      au_ = ColumnsView("Isph::Projection::au", n, Dim);
+      ustar_cols_ = ColumnsView("Isph::Projection::ustarCols", n, Dim);
+      coords_ = ColumnsView("Isph::Projection::coords", n, Dim);
+      b_ = ColumnsView("Isph::Projection::b", n, 1);
+      dp_cols_ = ColumnsView("Isph::Projection::dpCols", n, 1);
+      grad_ = PointView<Dim, MemSpace>("Isph::Projection::grad", n);
+      shift_ = PointView<Dim, MemSpace>("Isph::Projection::shift", n);
+      x_ref_ = PointView<Dim, MemSpace>("Isph::Projection::xRef", n);
+      x_old_ = PointView<Dim, MemSpace>("Isph::Projection::xOld", n);
+      div_ = ScalarView<MemSpace>("Isph::Projection::div", n);
+    }
+    if (static_cast<int>(ustar_.extent(0)) < P_.capacity()) {  // fields with ghosts
+      ustar_ = PointView<Dim, MemSpace>("Isph::Projection::ustar", P_.capacity());
+      dp_ = ScalarView<MemSpace>("Isph::Projection::dp", P_.capacity());
+      comp_ = ScalarView<MemSpace>("Isph::Projection::component", P_.capacity());
+    }
+    if (rows_.extent(0) != pairs) rows_ = ScalarView<MemSpace>("Isph::Projection::laplacianRows", pairs);
+  }
+
+  MPI_Comm comm_;
+  int rank_ = 0, ranks_ = 1;
+  Box<Dim> box_;
+  ProjectionSettings s_;
+  Particles<Dim> P_;
+  Discretization<Dim, Kernel> disc_;
+  LinearSystems sys_;
+  Partitioner<Dim> partitioner_;
+  PhaseTimer& timer_;
+  double time_ = 0.0, max_displacement_ = 0.0, divergence_ = 0.0, max_speed_ = 0.0, skin_ = 0.0;
+  int steps_ = 0, rebuilds_ = 0, repartitions_ = 0;
+  IterationCount helmholtz_its_, poisson_its_;
+  std::string failure_;
+  ScalarView<MemSpace> rows_, div_, dp_, comp_;
+  ColumnsView un_, rhs_, au_, ustar_cols_, coords_, b_, dp_cols_;
+  PointView<Dim, MemSpace> grad_, shift_, x_ref_, x_old_, ustar_;
+};
+
+} // namespace Isph
