@@ -9,3 +9,8 @@ isph_add_gtest(linear_systems
   LIBS isph_core
   RANKS 1 2 4
   LABELS src)
+isph_add_gtest(step_hygiene
+  SOURCES MpiMain.cpp test_step_hygiene.cpp
+  LIBS isph_core
+  RANKS 1 2
+  LABELS src)

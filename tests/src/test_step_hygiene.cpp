@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Hot-loop hygiene, checked with Kokkos Tools callbacks: a time step after the first (no
+// neighbour rebuild due) makes no deep copy of isph's data and no allocation above 4 KiB, except
+// the short allow-lists below (each entry says why), so the step would run unchanged on a GPU
+// build: no host round trips, no per-step allocation of particle-sized arrays.
+#include "DistributedLattice.hpp"
+#include <gtest/gtest.h>
+#include <kernels/WendlandC2.hpp>
+#include <src/AnalyticFlows.hpp>
+#include <src/ProjectionSolver.hpp>
+#include <map>
+#include <set>
+#include <string>
+
+using namespace Isph;
+
+namespace {
+
+struct Events {
+  std::map<std::string, std::uint64_t> deep_copies;        // "dst <- src" labels -> largest size
+  std::map<std::string, std::uint64_t> large_allocations;  // label -> largest size
+} events;
+bool recording = false;
+
+void onDeepCopy(Kokkos::Tools::SpaceHandle, const char* dst, const void*, Kokkos::Tools::SpaceHandle, const char* src, const void*, uint64_t size) {
+  if (recording) {
+    auto& s = events.deep_copies[std::string(dst) + " <- " + src];
+    s = std::max(s, size);
+  }
+}
+void onAllocate(Kokkos::Tools::SpaceHandle, const char* label, const void*, uint64_t size) {
+  if (recording && size > 4096) {
+    auto& s = events.large_allocations[label];
+    s = std::max<std::uint64_t>(s, size);
+  }
+}
+
+/// What a step may do inside Trilinos, and why. Everything labelled Isph:: is never allowed.
+const std::vector<std::pair<std::string, std::string>> allowed_allocations = {
+    {"MV::DualView", "Belos 13.2 GMRES allocates its Krylov basis (Num Blocks + 1 vectors) in every solve()"},
+    {"lgMap", "Amesos2 13.2 KLU2 on a distributed coarse level builds its gather Export in every coarse solve"},
+};
+/// The Amesos2 coarse-level items are sized by the coarsest level (coarse: max size), not by
+/// the particles; they must stay below this.
+constexpr std::uint64_t coarse_level_bytes = 64 * 1024;
+const std::vector<std::string> coarse_level_labels = {"lgMap", "exportLIDs", "remoteLIDs", "permuteFromLIDs", "permuteToLIDs", "MV::DualView <- "};
+const std::vector<std::pair<std::string, std::string>> allowed_copies = {
+    {"MV::DualView <- MV::DualView", "Belos copies Krylov vectors with Tpetra::deep_copy (device to device on a GPU build)"},
+    {"MV::DualView <- dst", "Tpetra MultiVector assign inside Belos (device to device)"},
+    {"dst <- MV::DualView", "Tpetra MultiVector assign inside Belos (device to device)"},
+    {"MV::DualView <- ", "Amesos2 KLU2 gathers the coarse right-hand side (coarse-level sized)"},
+    {"exportLIDs <- exportLIDs", "Amesos2's per-solve coarse Export (coarse-level sized)"},
+    {"remoteLIDs <- remoteLIDs", "Amesos2's per-solve coarse Export"},
+    {"permuteFromLIDs <- permuteFromLIDs", "Amesos2's per-solve coarse Export"},
+    {"permuteToLIDs <- permuteToLIDs", "Amesos2's per-solve coarse Export"},
+    {"lgMap <- lgMap", "Amesos2's per-solve coarse Export"},
+};
+constexpr std::uint64_t scalar_copy_bytes = 1024;  // unlabelled copies this small: reduction results (dots, norms)
+
+Teuchos::ParameterList systemParams() {
+  Teuchos::ParameterList p;
+  p.set("solver", std::string("GMRES"));
+  p.sublist("preconditioner").set("reuse", std::string("keep"));
+  p.sublist("Belos").set("Convergence Tolerance", 1e-10);
+  p.sublist("Belos").set("Num Blocks", 50);
+  p.sublist("MueLu").set("verbosity", std::string("none"));
+  p.sublist("MueLu").set("coarse: type", std::string("KLU2"));
+  return p;
+}
+
+} // namespace
+
+TEST(StepHygiene, NoDeepCopyOrLargeAllocationAfterTheFirstStep) {
+  namespace KT = Kokkos::Tools::Experimental;
+  KT::set_begin_deep_copy_callback(onDeepCopy);
+  KT::set_allocate_data_callback(onAllocate);
+  const int m = 32;
+  const double L = 2.0 * M_PI, dx = L / m;
+  const Box<2> box{{0.0, 0.0}, {L, L}, {true, true}};
+  const TaylorGreen flow{1.0, 1.0, 1.0};
+  auto P = makeLatticeParticles<2>(MPI_COMM_WORLD, box, {m, m}, 0.0, 1, InitialLayout::Blocks);
+  {
+    const auto x = P.x, u = P.u;
+    const auto p = P.p;
+    Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i) {
+      double xi[2] = {x(i, 0), x(i, 1)}, ue[2];
+      flow.velocity(xi, 0.0, ue);
+      u(i, 0) = ue[0];
+      u(i, 1) = ue[1];
+      p(i) = flow.pressure(xi, 0.0);
+    });
+  }
+  ProjectionSettings s;
+  s.dt = 0.02;
+  s.skin = 1.0 * dx;  // no rebuild for the recorded steps: they move < 0.2 dx each
+  PhaseTimer timer(projectionPhases());
+  ProjectionSolver<2, WendlandC2<2>> solver(MPI_COMM_WORLD, box, WendlandC2<2>(1.5 * dx), s, systemParams(), systemParams(), std::move(P), timer);
+  solver.step();  // builds everything
+  recording = true;
+  solver.step();
+  solver.step();
+  recording = false;
+  KT::set_begin_deep_copy_callback(nullptr);
+  KT::set_allocate_data_callback(nullptr);
+  ASSERT_EQ(solver.rebuilds(), 1) << "the recorded steps must not rebuild";
+  ASSERT_FALSE(solver.failed()) << solver.failure();
+  for (const auto& [what, size] : events.deep_copies) {
+    bool ok = what.find("Isph::") == std::string::npos && (what == " <- " ? size <= scalar_copy_bytes : false);
+    for (const auto& a : allowed_copies) ok = ok || what == a.first;
+    for (const auto& c : coarse_level_labels)
+      if (what.rfind(c, 0) == 0 && size > coarse_level_bytes) ok = false;
+    if (!ok) ADD_FAILURE() << "deep copy in a time step: " << what << " (" << size << " bytes)";
+  }
+  for (const auto& [label, size] : events.large_allocations) {
+    bool ok = false;
+    for (const auto& a : allowed_allocations) ok = ok || label.rfind(a.first, 0) == 0;
+    if (label == "lgMap" && size > coarse_level_bytes) ok = false;
+    if (!ok) ADD_FAILURE() << "allocation in a time step: '" << label << "' " << size << " bytes";
+  }
+}
