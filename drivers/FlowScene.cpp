@@ -213,6 +213,8 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
   ps.shifting = s.shifting;
   ps.speed = flow.speed();
   ps.singular_poisson = true;
+  ps.null_space = deck.sublist("solver").sublist("poisson").get<std::string>("null_space");
+  ps.null_space_shift = deck.sublist("solver").sublist("poisson").get<double>("null_space_shift");
   const Teuchos::ParameterList& sol = deck.sublist("solver");
   ProjectionSolver<Dim, Kernel> solver(comm, box, w, ps, sol.sublist("helmholtz"), sol.sublist("poisson"), std::move(P), timer);
   std::unique_ptr<ParticleOutput<Dim>> output;
@@ -358,7 +360,10 @@ public:
     p.sublist("progress").set("every", 10, "a progress line on stderr every this many steps (0: none)");
     p.sublist("output").set("every", 0, "HDF5 + XDMF particle output every this many steps (0: none; needs --output)");
     p.sublist("solver").set("helmholtz", solverDefaults("GMRES"), "Helmholtz predictor: solver, preconditioner.reuse, Belos, MueLu");
-    p.sublist("solver").set("poisson", solverDefaults("GMRES"), "pressure-increment Poisson: solver, preconditioner.reuse, Belos, MueLu");
+    Teuchos::ParameterList poisson = solverDefaults("GMRES");
+    poisson.set("null_space", std::string("pin"), "periodic boxes: pin (one row dp = 0) or shift (diagonal += null_space_shift |diagonal|)");
+    poisson.set("null_space_shift", 1e-8, "relative diagonal shift for null_space: shift");
+    p.sublist("solver").set("poisson", poisson, "pressure-increment Poisson: solver, preconditioner.reuse, null_space, Belos, MueLu");
     return p;
   }
   int run(MPI_Comm comm, const Teuchos::ParameterList& deck, const RunOptions& options) override {
@@ -370,6 +375,11 @@ public:
       require(reuse == "refresh" || reuse == "keep" || reuse == "rebuild",
               std::string("solver.") + sys + ".preconditioner.reuse must be refresh, keep or rebuild, got '" + reuse + "'");
     }
+    const auto& pp = deck.sublist("solver").sublist("poisson");
+    const std::string ns = pp.get<std::string>("null_space");
+    require(ns == "shift" || ns == "pin", "solver.poisson.null_space must be shift or pin, got '" + ns + "'");
+    const double shift = pp.get<double>("null_space_shift");
+    require(shift > 0.0 && shift < 1e-3, "solver.poisson.null_space_shift must be in (0, 1e-3)");
     const bool c4 = s.kernel == "wendland_c4";
     if (dim_ == 2)
       return c4 ? runFlow<TaylorGreen, WendlandC4<2>>(comm, name_, s, deck, options) : runFlow<TaylorGreen, WendlandC2<2>>(comm, name_, s, deck, options);

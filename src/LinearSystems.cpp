@@ -127,10 +127,10 @@ LinearSystems::LinearSystems(MPI_Comm comm, const Teuchos::ParameterList& helmho
     : impl_(std::make_unique<Impl>(comm, helmholtz, poisson)) {}
 LinearSystems::~LinearSystems() = default;
 
-void LinearSystems::setPattern(const MatrixPattern& pattern, const ColumnsView& coordinates, int pin_row) {
+void LinearSystems::setPattern(const MatrixPattern& pattern, const ColumnsView& coordinates, const NullSpaceTreatment& null_space) {
   Impl& I = *impl_;
   I.pattern = pattern;
-  pin_row_ = pin_row;
+  null_space_ = null_space;
   const auto INV = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
   const int n = pattern.n_rows;
   Kokkos::View<const GO*, map_t::device_type> owned(pattern.column_gids.data(), n);
@@ -156,8 +156,10 @@ void LinearSystems::setPattern(const MatrixPattern& pattern, const ColumnsView& 
 }
 
 namespace {
-/// values(slot k) = scale * rows(k), then + shift on the diagonal; the pinned row becomes identity.
-void fillValues(matrix_t& A, const MatrixPattern& p, const Kokkos::View<const double*, MemSpace>& rows, double scale, double shift, int pin) {
+/// values(slot k) = scale * rows(k); then the diagonal gets + shift + relative_shift |diagonal|;
+/// the pinned row becomes identity.
+void fillValues(matrix_t& A, const MatrixPattern& p, const Kokkos::View<const double*, MemSpace>& rows, double scale, double shift,
+                double relative_shift, int pin) {
   A.resumeFill();
   {
     auto local = A.getLocalMatrixDevice();
@@ -167,7 +169,8 @@ void fillValues(matrix_t& A, const MatrixPattern& p, const Kokkos::View<const do
     const auto row_map = p.row_map;
     Kokkos::parallel_for("Isph::LinearSystems::fill", Kokkos::RangePolicy<ExecSpace>(0, p.n_rows), KOKKOS_LAMBDA(int i) {
       for (size_t k = row_map(i); k < row_map(i + 1); ++k) values(slot(k)) = i == pin ? 0.0 : scale * rows(k);
-      values(diag(i)) += i == pin ? 1.0 : shift;
+      const double a = values(diag(i));
+      values(diag(i)) += i == pin ? 1.0 : shift + relative_shift * (a < 0 ? -a : a);
     });
     Kokkos::fence();
   }
@@ -178,10 +181,12 @@ void fillValues(matrix_t& A, const MatrixPattern& p, const Kokkos::View<const do
 } // namespace
 
 void LinearSystems::fillHelmholtz(const Kokkos::View<const double*, MemSpace>& rows, double c) {
-  fillValues(*impl_->helmholtz.A, impl_->pattern, rows, -c, 1.0, -1);
+  fillValues(*impl_->helmholtz.A, impl_->pattern, rows, -c, 1.0, 0.0, -1);
 }
 void LinearSystems::fillPoisson(const Kokkos::View<const double*, MemSpace>& rows) {
-  fillValues(*impl_->poisson.A, impl_->pattern, rows, -1.0, 0.0, pin_row_);
+  const auto& ns = null_space_;
+  using K = NullSpaceTreatment::Kind;
+  fillValues(*impl_->poisson.A, impl_->pattern, rows, -1.0, 0.0, ns.kind == K::Shift ? ns.shift : 0.0, ns.kind == K::Pin ? ns.pin_row : -1);
 }
 
 void LinearSystems::applyHelmholtz(const ColumnsView& x, const ColumnsView& y) {
@@ -200,8 +205,8 @@ void LinearSystems::applyHelmholtz(const ColumnsView& x, const ColumnsView& y) {
 SolveStats LinearSystems::solveHelmholtz(const ColumnsView& b, const ColumnsView& x) { return impl_->helmholtz.solve(b, x, impl_->coordinates); }
 
 SolveStats LinearSystems::solvePoisson(const ColumnsView& b, const ColumnsView& x) {
-  if (pin_row_ >= 0) {  // the pinned row's equation is delta p = 0
-    const int pin = pin_row_;
+  if (null_space_.kind == NullSpaceTreatment::Kind::Pin && null_space_.pin_row >= 0) {  // the pinned row's equation is delta p = 0
+    const int pin = null_space_.pin_row;
     Kokkos::parallel_for("Isph::LinearSystems::pin", Kokkos::RangePolicy<ExecSpace>(0, 1), KOKKOS_LAMBDA(int) {
       for (size_t c = 0; c < b.extent(1); ++c) b(pin, c) = 0.0;
     });

@@ -23,6 +23,13 @@ struct SolveStats {
   double solve_seconds = 0.0;
 };
 
+/// How the Poisson system of a fully periodic box loses its constant null space.
+struct NullSpaceTreatment {
+  enum class Kind { None, Shift, Pin } kind = Kind::None;
+  double shift = 1e-10;  ///< Shift: diagonal += shift |diagonal|
+  int pin_row = -1;      ///< Pin: this local row becomes delta p = 0 (-1: not on this rank)
+};
+
 class LinearSystems {
 public:
   /// `helmholtz` and `poisson` hold, each: solver (GMRES|CG), Belos and MueLu sublists (passed
@@ -34,13 +41,12 @@ public:
 
   /// A new pattern (after a neighbour rebuild): maps, Import (from the known ghost owners, no
   /// directory lookup), graph and matrices; the next solves build fresh preconditioners.
-  /// `pin_row`: local row of the Poisson system replaced by delta p = 0 (-1: none), which
-  /// removes the constant null space of a fully periodic box.
-  void setPattern(const MatrixPattern& pattern, const ColumnsView& coordinates, int pin_row);
+  /// `null_space`: how a singular (fully periodic) Poisson system is made solvable.
+  void setPattern(const MatrixPattern& pattern, const ColumnsView& coordinates, const NullSpaceTreatment& null_space);
 
   /// A_H = I - c L, L given as corrected-Laplacian rows on the neighbour list's entries.
   void fillHelmholtz(const Kokkos::View<const double*, MemSpace>& laplacian_rows, double c);
-  /// A_P = -L (pinned row: identity).
+  /// A_P = -L, with the null-space treatment (shifted diagonal, or a pinned identity row).
   void fillPoisson(const Kokkos::View<const double*, MemSpace>& laplacian_rows);
 
   /// y = A_H x (owned rows; ghosts are imported by Tpetra).
@@ -49,14 +55,14 @@ public:
   SolveStats solveHelmholtz(const ColumnsView& b, const ColumnsView& x);
   SolveStats solvePoisson(const ColumnsView& b, const ColumnsView& x);
 
-  int pinnedRow() const { return pin_row_; }
+  const NullSpaceTreatment& nullSpace() const { return null_space_; }
   /// Levels and nonzeros of the last Poisson preconditioner (for reports).
   std::string poissonHierarchySummary() const;
 
 private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  int pin_row_ = -1;
+  NullSpaceTreatment null_space_;
 };
 
 } // namespace Isph

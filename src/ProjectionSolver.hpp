@@ -8,7 +8,10 @@
 /// particles then move by dt (u^n + u^{n+1}) / 2: operators built at x^n would evaluate the
 /// pressure gradient and the viscous term half a step away along the trajectories, a first-order
 /// error in time that the projection cannot remove (measured: order 1.0 instead of 2 on the
-/// Taylor-Green vortex at fixed CFL).
+/// Taylor-Green vortex at fixed CFL). For the same reason the projection does not ask for
+/// div u^{n+1} = 0 on the midpoint geometry: the end-of-step values sit half a step away from
+/// where they belong, and there div u^{n+1} = (dt/2) tr(grad u grad u) + O(dt^2) (measured
+/// without it: a velocity error proportional to dt, independent of resolution, on ABC flow).
 #include "Discretization.hpp"
 #include "LinearSystems.hpp"
 #include "Migration.hpp"
@@ -30,6 +33,8 @@ struct ProjectionSettings {
   double shifting = 0.0;         ///< Xu et al. coefficient C (0: no shifting)
   double speed = 1.0;            ///< velocity scale for the shifting amplitude U dt
   bool singular_poisson = true;  ///< fully periodic: constant null space
+  std::string null_space = "pin";    ///< pin (one row) or shift (regularise the diagonal)
+  double null_space_shift = 1e-8;    ///< relative diagonal shift
 };
 
 struct IterationCount {
@@ -89,7 +94,7 @@ public:
       auto t = timer_.time("helmholtz");
       predict();
     }
-    // 4. pressure increment: -L dp = -(rho/dt) div u*
+    // 4. pressure increment: -L dp = -(rho/dt) (div u* - dt/2 tr(grad u^n grad u^n))
     {
       auto t = timer_.time("poisson");
       pressureIncrement();
@@ -167,7 +172,13 @@ private:
     Kokkos::parallel_for("Isph::Projection::reference", Policy(0, n), KOKKOS_LAMBDA(int i) {
       for (int d = 0; d < Dim; ++d) coords(i, d) = x_ref(i, d) = x(i, d);
     });
-    sys_.setPattern(pattern, coords_, s_.singular_poisson ? findGid(0) : -1);
+    NullSpaceTreatment ns;
+    if (s_.singular_poisson) {
+      ns.kind = s_.null_space == "pin" ? NullSpaceTreatment::Kind::Pin : NullSpaceTreatment::Kind::Shift;
+      ns.shift = s_.null_space_shift;
+      ns.pin_row = findGid(0);
+    }
+    sys_.setPattern(pattern, coords_, ns);
     max_displacement_ = 0.0;
   }
 
@@ -200,15 +211,32 @@ private:
     });
     disc_.halo().update(ustar_);
     disc_.divergence(P_, ustar_, div_);
-    const double scale = -s_.density / s_.dt;
+    // tr(grad u grad u) = sum_ab d_a u_b d_b u_a, from the corrected gradient of each component
+    disc_.halo().update(P_.u);  // u^n
+    const auto u = P_.u;
+    const auto comp = comp_;
+    const auto grad = grad_;
+    const auto gu = grad_u_;
+    for (int c = 0; c < Dim; ++c) {
+      Kokkos::parallel_for("Isph::Projection::component", Policy(0, P_.size()), KOKKOS_LAMBDA(int i) { comp(i) = u(i, c); });
+      disc_.gradient(P_, comp_, grad_);
+      Kokkos::parallel_for("Isph::Projection::velocityGradient", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        for (int a = 0; a < Dim; ++a) gu(i, a, c) = grad(i, a);
+      });
+    }
+    const double scale = -s_.density / s_.dt, half_dt = 0.5 * s_.dt;
     const auto div = div_;
     const auto b = b_;
     const auto dp = dp_cols_;
     Kokkos::parallel_for("Isph::Projection::poissonRhs", Policy(0, n), KOKKOS_LAMBDA(int i) {
-      b(i, 0) = scale * div(i);
+      double tr = 0.0;
+      for (int a = 0; a < Dim; ++a)
+        for (int c = 0; c < Dim; ++c) tr += gu(i, a, c) * gu(i, c, a);
+      b(i, 0) = scale * (div(i) - half_dt * tr);
       dp(i, 0) = 0.0;
     });
-    // closer to the range of a singular operator (its left null vector is nearly the volumes)
+    // a pinned row turns any inconsistency into a point source there: make b as consistent as
+    // the volumes (nearly the left null vector) allow. The shift sends it into the constant.
     if (s_.singular_poisson) removeWeightedMean(Kokkos::subview(b_, Kokkos::ALL(), 0));
     sys_.fillPoisson(rows_);
     record(sys_.solvePoisson(b_, dp_cols_), poisson_its_, "Poisson");
@@ -219,6 +247,8 @@ private:
     const auto dp = dp_;
     const auto dpc = dp_cols_;
     const auto p = P_.p;
+    // the constant part of dp (large under the shift treatment) is not pressure: drop it first
+    if (s_.singular_poisson) removeWeightedMean(Kokkos::subview(dp_cols_, Kokkos::ALL(), 0));
     Kokkos::parallel_for("Isph::Projection::dp", Policy(0, n), KOKKOS_LAMBDA(int i) {
       dp(i) = dpc(i, 0);
       p(i) += dpc(i, 0);
@@ -356,6 +386,7 @@ private:
       x_ref_ = PointView<Dim, MemSpace>("Isph::Projection::xRef", n);
       x_old_ = PointView<Dim, MemSpace>("Isph::Projection::xOld", n);
       div_ = ScalarView<MemSpace>("Isph::Projection::div", n);
+      grad_u_ = TensorView<Dim, MemSpace>("Isph::Projection::gradU", n);
     }
     if (static_cast<int>(ustar_.extent(0)) < P_.capacity()) {  // fields with ghosts
       ustar_ = PointView<Dim, MemSpace>("Isph::Projection::ustar", P_.capacity());
@@ -381,6 +412,7 @@ private:
   ScalarView<MemSpace> rows_, div_, dp_, comp_;
   ColumnsView un_, rhs_, au_, ustar_cols_, coords_, b_, dp_cols_;
   PointView<Dim, MemSpace> grad_, shift_, x_ref_, x_old_, ustar_;
+  TensorView<Dim, MemSpace> grad_u_;
 };
 
 } // namespace Isph

@@ -30,7 +30,7 @@ public:
     if (std::isnan(v)) return scalar(".nan");
     if (std::isinf(v)) return scalar(v > 0 ? ".inf" : "-.inf");
     char b[32];
-    std::snprintf(b, sizeof b, "%.6g", v);
+    std::snprintf(b, sizeof b, "%.12g", v);
     return scalar(b);
   }
   /// A flow-style list of strings: [a, b, c].

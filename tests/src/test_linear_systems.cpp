@@ -64,7 +64,10 @@ Solution solveOn(MPI_Comm comm) {
       if (g(i) == 0) pin = i;
   }
   LinearSystems sys(comm, systemParams("GMRES"), systemParams("GMRES"));
-  sys.setPattern(pattern, coords, pin);
+  NullSpaceTreatment ns;
+  ns.kind = NullSpaceTreatment::Kind::Pin;
+  ns.pin_row = pin;
+  sys.setPattern(pattern, coords, ns);
   ScalarView<MemSpace> rows("Isph::Test::rows", disc.neighbors().numPairs());
   disc.laplacianRows(P, rows);
   sys.fillPoisson(rows);

@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Shared helpers for the flow-scene regression tests: run isph as a user does, read report.yaml."""
+import math, os, subprocess, sys, tempfile
+import yaml
+
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+failures = []
+
+
+def run(isph, deck, sets, np=None, timeout=900):
+    """Runs isph (under mpirun with np ranks, or as a singleton); returns (exit code, report or None, stderr)."""
+    with tempfile.TemporaryDirectory() as out:
+        cmd = (["mpirun", "--oversubscribe", "--bind-to", "none", "-np", str(np)] if np else []) + [isph, deck, "--output", out]
+        for s in sets:
+            cmd += ["--set", s]
+        p = subprocess.run(cmd, capture_output=True, text=True, env=ENV, timeout=timeout)
+        path = os.path.join(out, "report.yaml")
+        report = yaml.safe_load(open(path))["isph"] if os.path.exists(path) else None
+        return p.returncode, report, p.stderr
+
+
+def check(ok, what):
+    print(("PASS " if ok else "FAIL ") + what, flush=True)
+    if not ok:
+        failures.append(what)
+
+
+def order(e_coarse, e_fine, r_coarse, r_fine):
+    return math.log(e_coarse / e_fine) / math.log(r_fine / r_coarse)
+
+
+def finish(name):
+    print(f"{name}: {len(failures)} failed")
+    sys.exit(1 if failures else 0)

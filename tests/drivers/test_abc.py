@@ -1,0 +1,19 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""3D decaying ABC flow through the isph driver: velocity error order >= 1.5 over three resolutions."""
+import sys
+from flowtest import check, finish, order, run
+
+isph, deck = sys.argv[1], sys.argv[2]
+errors = {}
+for r in (12, 16, 24):
+    code, rep, err = run(isph, deck, [f"resolution={r}", "time.end=0.2", "progress.every=0"])
+    check(code == 0 and rep and rep["valid"], f"resolution {r} runs and is valid {err[-300:] if code else ''}")
+    if rep:
+        errors[r] = rep["error"]["velocity_rms_relative"]
+        print(f"  resolution {r}: velocity_rms_relative {errors[r]:.4e}, {rep['steps']} steps, {rep['time']['total_s']:.2f} s")
+if len(errors) == 3:
+    o = order(errors[12], errors[24], 12, 24)
+    check(o >= 1.5, f"velocity error order {o:.2f} >= 1.5 over 12 -> 24 (pairwise {order(errors[12], errors[16], 12, 16):.2f}, "
+          f"{order(errors[16], errors[24], 16, 24):.2f})")
+finish("abc")

@@ -1,0 +1,57 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""2D Taylor-Green (Re = 1) through the isph driver. Modes:
+  convergence  velocity error order >= 1.8 over resolutions 32, 64, 128 at fixed CFL
+  ranks        the same run at np = 1, 2, 4 gives the same error to 1e-6 relative
+  stiff        Re = 0.01 at dt >= 50x the explicit viscous limit: stable, kinetic energy decays
+               monotonically; halving dt (time error dominating) cuts the error >= 3x"""
+import sys
+from flowtest import check, finish, order, run
+
+isph, deck, mode = sys.argv[1], sys.argv[2], sys.argv[3]
+
+if mode == "convergence":
+    errors = {}
+    for r in (32, 64, 128):
+        code, rep, err = run(isph, deck, [f"resolution={r}", "progress.every=0"])  # the deck: cfl 0.25, t = 0.5
+        check(code == 0 and rep and rep["valid"], f"resolution {r} runs and is valid {err[-300:] if code else ''}")
+        if rep:
+            errors[r] = rep["error"]["velocity_rms_relative"]
+            print(f"  resolution {r}: velocity_rms_relative {errors[r]:.4e}, {rep['steps']} steps, {rep['time']['total_s']:.2f} s, "
+                  f"poisson iterations mean {rep['solver']['poisson']['iterations']['mean']:.1f}")
+    if len(errors) == 3:
+        o1, o2, o = order(errors[32], errors[64], 32, 64), order(errors[64], errors[128], 64, 128), order(errors[32], errors[128], 32, 128)
+        check(o >= 1.8, f"velocity error order {o:.2f} >= 1.8 over 32 -> 128 (pairwise {o1:.2f}, {o2:.2f})")
+elif mode == "ranks":
+    reports = {}
+    for np in (1, 2, 4):
+        code, rep, err = run(isph, deck, ["resolution=40", "time.end=0.2", "progress.every=0"], np=np)
+        check(code == 0 and rep and rep["valid"] and rep["ranks"] == np, f"np={np} runs and is valid {err[-300:] if code else ''}")
+        if rep:
+            reports[np] = rep
+    if 1 in reports:
+        base = reports[1]["error"]["velocity_rms_relative"]
+        for np in (2, 4):
+            if np in reports:
+                e = reports[np]["error"]["velocity_rms_relative"]
+                check(abs(e - base) <= 1e-6 * base, f"np={np} error {e:.10e} equals np=1 {base:.10e} to 1e-6")
+        check(reports[1]["neighbors"]["repartitions"] == 0, "one rank never repartitions")
+        check(reports[1]["time"]["phases"]["migrate"]["max"] == 0 and reports[1]["time"]["phases"]["repartition"]["max"] == 0,
+              "one rank spends no time in migrate or repartition")
+elif mode == "stiff":
+    # nu = 1, U = 0.01 (Re = 0.01), resolution 32: dt_explicit = 0.125 h^2 / nu = 0.0108
+    base = ["resolution=32", "flow.amplitude=0.01", "fluid.viscosity=1.0", "progress.every=0"]
+    code, big, err = run(isph, deck, base + ["time.dt=0.55", "time.end=1.1"])
+    code2, half, err2 = run(isph, deck, base + ["time.dt=0.275", "time.end=1.1"])
+    check(code == 0 and big and big["valid"], f"dt = 0.55 runs and is valid {err[-300:]}")
+    check(code2 == 0 and half and half["valid"], f"dt = 0.275 runs and is valid {err2[-300:]}")
+    if big and half:
+        ratio = big["dt_over_explicit_viscous_limit"]
+        check(ratio >= 50, f"dt is {ratio:.1f}x the explicit viscous limit (>= 50)")
+        check(big["energy"]["monotone_decay"] and half["energy"]["monotone_decay"], "kinetic energy decays monotonically")
+        e1, e2 = big["error"]["velocity_rms_relative"], half["error"]["velocity_rms_relative"]
+        check(e1 < 0.5, f"bounded: relative velocity error {e1:.3e} < 0.5 at {ratio:.0f}x the explicit limit")
+        check(e1 >= 3 * e2, f"halving dt cuts the error {e1 / e2:.2f}x (>= 3): {e1:.3e} -> {e2:.3e}")
+else:
+    sys.exit(f"unknown mode {mode}")
+finish(f"taylor_green {mode}")
