@@ -15,3 +15,9 @@ set_tests_properties(driver.taylor_green_ranks PROPERTIES LABELS "driver;solver;
 add_test(NAME driver.abc_convergence
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_abc.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes/abc_3d.yaml)
 set_tests_properties(driver.abc_convergence PROPERTIES LABELS "driver;solver" ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 1200)
+# ParaView is optional (a large package): with pvpython found, the output test also opens the files in it
+find_program(ISPH_PVPYTHON pvpython)
+add_test(NAME driver.output
+         COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_output.py $<TARGET_FILE:isph>
+                 ${PROJECT_SOURCE_DIR}/drivers/scenes/taylor_green_2d.yaml $<$<BOOL:${ISPH_PVPYTHON}>:${ISPH_PVPYTHON}>)
+set_tests_properties(driver.output PROPERTIES LABELS "driver;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}")
