@@ -176,14 +176,8 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
   const double t_start = MPI_Wtime();
   const Flow flow = makeFlow<Flow>(s);
   const double L = 2.0 * M_PI, dx = L / s.resolution;
-  Box<Dim> box;
-  Kokkos::Array<int, Dim> cells;
-  for (int d = 0; d < Dim; ++d) {
-    box.lo[d] = 0.0;
-    box.hi[d] = L;
-    box.periodic[d] = true;
-    cells[d] = s.resolution;
-  }
+  const auto box = Box<Dim>::periodicCube(0.0, L);
+  const auto cells = uniformCounts<Dim>(s.resolution);
   const Kernel w(s.h_over_dx * dx);
   const double dt_wanted = s.dt > 0.0 ? s.dt : s.cfl * dx / flow.speed();
   const int steps = std::max(1, static_cast<int>(std::ceil(s.time_end / dt_wanted - 1e-9)));

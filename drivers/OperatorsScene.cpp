@@ -79,14 +79,8 @@ template <int Dim, class Kernel> int runScene(MPI_Comm comm, const Settings& s, 
   MPI_Comm_size(comm, &ranks);
   const double t0 = MPI_Wtime();
   PhaseTimer timer({"setup", "partition", "neighbors", "correction", "operators"});
-  Box<Dim> box;
-  Kokkos::Array<int, Dim> cells;
-  for (int d = 0; d < Dim; ++d) {
-    box.lo[d] = 0.0;
-    box.hi[d] = 1.0;
-    box.periodic[d] = true;
-    cells[d] = s.resolution;
-  }
+  const auto box = Box<Dim>::periodicCube(0.0, 1.0);
+  const auto cells = uniformCounts<Dim>(s.resolution);
   const double dx = 1.0 / s.resolution;
   const Kernel w(s.h_over_dx * dx);
   Particles<Dim> P;

@@ -12,6 +12,17 @@ template <int Dim> struct Box {
 
   KOKKOS_INLINE_FUNCTION double length(int d) const { return hi[d] - lo[d]; }
 
+  /// The fully periodic cube [lo, hi]^Dim.
+  static Box periodicCube(double lo_, double hi_) {
+    Box b;
+    for (int d = 0; d < Dim; ++d) {
+      b.lo[d] = lo_;
+      b.hi[d] = hi_;
+      b.periodic[d] = true;
+    }
+    return b;
+  }
+
   /// A periodic image shift is a vector in {-1,0,1}^Dim (in box lengths), coded as a base-3
   /// number whose digit d is (component d + 1); the zero shift is code (3^Dim - 1) / 2.
   static constexpr int numShifts() { return Dim == 2 ? 9 : 27; }
@@ -31,5 +42,12 @@ template <int Dim> struct Box {
     return x + shiftComponent(code, d) * length(d);
   }
 };
+
+/// m in every direction (lattice sizes of cubes).
+template <int Dim> Kokkos::Array<int, Dim> uniformCounts(int m) {
+  Kokkos::Array<int, Dim> a;
+  for (int d = 0; d < Dim; ++d) a[d] = m;
+  return a;
+}
 
 } // namespace Isph

@@ -64,14 +64,8 @@ template <class Space, int Dim> void bench(long long target, int repeats, std::v
   using Mem = typename Space::memory_space;
   const Space space;
   const int m = std::max(4, static_cast<int>(std::lround(std::pow(static_cast<double>(target), 1.0 / Dim))));
-  Box<Dim> box;
-  Kokkos::Array<int, Dim> cells;
-  for (int d = 0; d < Dim; ++d) {
-    box.lo[d] = 0.0;
-    box.hi[d] = 1.0;
-    box.periodic[d] = true;
-    cells[d] = m;
-  }
+  const auto box = Box<Dim>::periodicCube(0.0, 1.0);
+  const auto cells = uniformCounts<Dim>(m);
   const WendlandC2<Dim> w(1.5 / m);
   const auto x = makeLattice(space, box, cells, 0.25, 1);
   const int n = static_cast<int>(x.extent(0));

@@ -34,14 +34,8 @@ template <class Space, int Dim> struct Discretization {
   /// Unit periodic box, m points per side, perturbation chi spacings, h = h_over_dx spacings.
   Discretization(int m, double chi, double h_over_dx = 1.5, std::uint64_t seed = 11) {
     Space space;
-    Isph::Box<Dim> box;
-    Kokkos::Array<int, Dim> cells;
-    for (int d = 0; d < Dim; ++d) {
-      box.lo[d] = 0.0;
-      box.hi[d] = 1.0;
-      box.periodic[d] = true;
-      cells[d] = m;
-    }
+    const auto box = Isph::Box<Dim>::periodicCube(0.0, 1.0);
+    const auto cells = Isph::uniformCounts<Dim>(m);
     w = Isph::WendlandC2<Dim>(h_over_dx / m);
     auto x = Isph::makeLattice(space, box, cells, chi, seed);
     n = static_cast<int>(x.extent(0));
