@@ -10,11 +10,14 @@
 #include <src/LatticeParticles.hpp>
 #include <src/ParticleOutput.hpp>
 #include <src/ProjectionSolver.hpp>
+#include <src/Stream.hpp>
 #include <src/Yaml.hpp>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace Isph::Detail {
 struct FlowSums {  // error sums over owned particles
@@ -43,6 +46,10 @@ struct FlowSettings {
   int resolution, progress_every, output_every;
   double perturbation, h_over_dx, skin, viscosity, density, amplitude, time_end, dt, cfl, theta, shifting, imbalance;
   std::string kernel, rebuild;
+  // benchmark mode (scene bench_3d)
+  bool bench = false, quick = false;
+  int particles_per_rank = 0, warmup_steps = 0, timed_steps = 0;
+  double min_timed_s = 0.0, error_threshold = 0.0, divergence_threshold = 0.0;
 };
 
 void require(bool ok, const std::string& message) {
@@ -85,6 +92,20 @@ FlowSettings checkedSettings(const Teuchos::ParameterList& d) {
   require(s.shifting >= 0.0 && s.shifting <= 0.5, "shifting.coefficient must be in [0, 0.5]");
   require(s.imbalance >= 1.0, "partition.imbalance must be >= 1");
   require(s.progress_every >= 0 && s.output_every >= 0, "progress.every and output.every must be >= 0");
+  if (d.isSublist("benchmark")) {
+    const auto& b = d.sublist("benchmark");
+    s.bench = true;
+    s.quick = b.get<bool>("quick");
+    s.particles_per_rank = b.get<int>("particles_per_rank");
+    s.warmup_steps = b.get<int>("warmup_steps");
+    s.timed_steps = s.quick ? b.get<int>("quick_timed_steps") : b.get<int>("timed_steps");
+    s.min_timed_s = s.quick ? b.get<double>("quick_min_timed_seconds") : b.get<double>("min_timed_seconds");
+    s.error_threshold = b.get<double>("error_threshold");
+    s.divergence_threshold = b.get<double>("divergence_threshold");
+    require(s.particles_per_rank >= 1000, "benchmark.particles_per_rank must be at least 1000");
+    require(s.warmup_steps >= 1 && s.timed_steps >= 1, "benchmark.warmup_steps and the timed steps must be at least 1");
+    require(s.min_timed_s >= 0.0 && s.error_threshold > 0.0 && s.divergence_threshold > 0.0, "benchmark thresholds must be positive");
+  }
   const double cutoff = (2.0 * s.h_over_dx + s.skin) * 2.0 * M_PI / s.resolution;
   require(2.0 * cutoff <= 2.0 * M_PI, "kernel support plus skin must not exceed half the periodic box: raise resolution");
   return s;
@@ -167,21 +188,118 @@ template <int Dim, class Flow> FlowErrors flowErrors(MPI_Comm comm, const Partic
   return {rms, std::sqrt(dumax), std::sqrt(dp2 / s.count), rms / std::sqrt(s.u2 / s.count), s.ke * std::pow(2.0 * M_PI, Dim) / s.count};
 }
 
+/// The benchmark section of the report (HPCG-like): FOM over the timed steps, phase shares,
+/// solver figures, memory, a bandwidth model against a measured STREAM triad, and VALID or
+/// INVALID with every check. Returns whether all checks passed.
+template <class Solver>
+bool benchmarkSection(MPI_Comm comm, YamlNode& r, const FlowSettings& s, Solver& solver, const FlowErrors& err, long long n_total, double timed_s,
+                      double warmup_s, double t_start, const std::vector<PhaseTimer::Stats>& phases, const std::vector<std::string>& names) {
+  int ranks = 1;
+  MPI_Comm_size(comm, &ranks);
+  YamlNode& b = r["benchmark"];
+  const double fom = timed_s > 0 ? static_cast<double>(n_total) * s.timed_steps / timed_s : 0.0;
+  b["fom"]["particle_steps_per_s"] = fom;
+  b["fom"]["per_rank"] = fom / ranks;
+  b["fom"]["per_node"] = fom;  // one node here; on clusters: FOM / nodes
+  b["fom"]["definition"] = "global particles x timed steps / benchmark.time.timed_s (the timed steps only; no setup, I/O or warm-up)";
+  b["time"]["timed_s"] = timed_s;
+  b["time"]["warmup_s"] = warmup_s;
+  b["time"]["setup_s"] = MPI_Wtime() - t_start - timed_s - warmup_s;
+  b["problem"]["particles_global"] = n_total;
+  b["problem"]["particles_per_rank_requested"] = s.particles_per_rank;
+  b["problem"]["particles_per_rank_mean"] = static_cast<double>(n_total) / ranks;
+  b["problem"]["resolution"] = s.resolution;
+  b["problem"]["warmup_steps"] = s.warmup_steps;
+  b["problem"]["timed_steps"] = s.timed_steps;
+  for (std::size_t k = 0; k < phases.size(); ++k) {
+    YamlNode& ph = b["phases"][names[k]];
+    ph["min_s"] = phases[k].min;
+    ph["mean_s"] = phases[k].mean;
+    ph["max_s"] = phases[k].max;
+    ph["fraction_of_step"] = timed_s > 0 ? phases[k].mean / timed_s : 0.0;
+  }
+  // memory high-water mark, max over ranks
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  double rss = static_cast<double>(ru.ru_maxrss) * 1024.0, rss_max = 0.0, rss_sum = 0.0;
+  MPI_Allreduce(&rss, &rss_max, 1, MPI_DOUBLE, MPI_MAX, comm);
+  MPI_Allreduce(&rss, &rss_sum, 1, MPI_DOUBLE, MPI_SUM, comm);
+  b["memory"]["high_water_bytes_max_rank"] = rss_max;
+  b["memory"]["high_water_bytes_per_particle"] = rss_sum / n_total;
+  // bandwidth: bytes that must move per phase (README, "Bandwidth model"), against STREAM
+  const double stream = streamTriad(comm);
+  const double pairs = static_cast<double>(solver.globalPairs()), n = static_cast<double>(n_total), dim = 3.0;
+  const double pair_pass = pairs * (4.0 + 8.0 + 8.0 * dim) + n * 8.0;           // index, volume, position per pair; offsets
+  const double spmv = pairs * (8.0 + 4.0) + n * (8.0 + 8.0 + 8.0);               // values, columns; row map, x, y
+  const auto& hi = solver.helmholtzIterations();
+  const auto& pi = solver.poissonIterations();
+  const double per_step_helmholtz = hi.mean() * dim * (spmv + 60.0 * 8.0 * n);   // per column: SpMV + ~30-vector ICGS
+  const double per_step_poisson = pi.mean() * (spmv + 60.0 * 8.0 * n);
+  struct Model { const char* phase; double bytes_per_step; const char* note; };
+  const Model model[] = {{"correction", 6.0 * pair_pass + n * 8.0 * 21.0, "V, G, two L passes, Laplacian rows (two passes): 6 pair sweeps"},
+                         {"helmholtz", per_step_helmholtz, "SpMV + Krylov orthogonalisation per iteration; the V-cycle is not counted (lower bound)"},
+                         {"poisson", per_step_poisson, "SpMV + Krylov orthogonalisation per iteration; the V-cycle is not counted (lower bound)"}};
+  b["bandwidth"]["stream_triad_bytes_per_s"] = stream;
+  for (const auto& m : model) {
+    std::size_t k = 0;
+    while (k < names.size() && names[k] != m.phase) ++k;
+    const double t = k < names.size() ? phases[k].max / s.timed_steps : 0.0;
+    YamlNode& bw = b["bandwidth"]["phases"][m.phase];
+    bw["bytes_per_particle_step"] = m.bytes_per_step / n;
+    bw["effective_bytes_per_s"] = t > 0 ? m.bytes_per_step / t : 0.0;
+    bw["fraction_of_stream"] = t > 0 ? m.bytes_per_step / t / stream : 0.0;
+    bw["model"] = m.note;
+  }
+  b["solver"]["helmholtz_iterations_mean"] = hi.mean();
+  b["solver"]["poisson_iterations_mean"] = pi.mean();
+  b["solver"]["preconditioner_setup_s"] = hi.setup_s + pi.setup_s;
+  b["solver"]["solve_s"] = hi.solve_s + pi.solve_s;
+  // the checks
+  const auto [repro_diff, repro_iters] = solver.reproducePoisson();
+  const bool error_ok = err.velocity_rms_relative < s.error_threshold;
+  const bool converged_ok = !solver.failed();
+  const bool divergence_ok = solver.divergenceAfterProjection() < s.divergence_threshold;
+  const bool duration_ok = timed_s >= s.min_timed_s;
+  const bool repro_ok = repro_diff <= 1e-12 && repro_iters;
+  YamlNode& c = b["checks"];
+  auto put = [&](const char* name, bool ok, const std::string& detail) {
+    c[name]["result"] = ok ? "PASSED" : "FAILED";
+    c[name]["detail"] = detail;
+  };
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "velocity_rms_relative %.3e < %.3e", err.velocity_rms_relative, s.error_threshold);
+  put("verification_error", error_ok, buf);
+  put("solves_converged", converged_ok, converged_ok ? "every Helmholtz and Poisson solve converged" : solver.failure());
+  std::snprintf(buf, sizeof buf, "max |div u| h / |u|max = %.3e < %.3e", solver.divergenceAfterProjection(), s.divergence_threshold);
+  put("divergence_after_projection", divergence_ok, buf);
+  std::snprintf(buf, sizeof buf, "timed %.2f s >= %.2f s (%s)", timed_s, s.min_timed_s, s.quick ? "quick setting" : "official setting");
+  put("minimum_timed_duration", duration_ok, buf);
+  std::snprintf(buf, sizeof buf, "last Poisson solve repeated: relative difference %.2e, same iterations: %s", repro_diff, repro_iters ? "yes" : "no");
+  put("reproducible", repro_ok, buf);
+  const bool valid = error_ok && converged_ok && divergence_ok && duration_ok && repro_ok;
+  b["result"] = valid ? "VALID" : "INVALID";
+  b["setting"] = s.quick ? "quick (valid for testing, not for ranking machines)" : "official";
+  return valid;
+}
+
 template <class Flow, class Kernel>
-int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, const Teuchos::ParameterList& deck, const RunOptions& options) {
+int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& settings, const Teuchos::ParameterList& deck, const RunOptions& options) {
   constexpr int Dim = Flow::dim;
   int rank = 0, ranks = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &ranks);
   const double t_start = MPI_Wtime();
+  FlowSettings s = settings;
   const Flow flow = makeFlow<Flow>(s);
+  if (s.bench)  // a fixed problem per rank: the global lattice grows with the rank count
+    s.resolution = std::max(16, static_cast<int>(std::lround(std::cbrt(static_cast<double>(s.particles_per_rank) * ranks))));
   const double L = 2.0 * M_PI, dx = L / s.resolution;
   const auto box = Box<Dim>::periodicCube(0.0, L);
   const auto cells = uniformCounts<Dim>(s.resolution);
   const Kernel w(s.h_over_dx * dx);
   const double dt_wanted = s.dt > 0.0 ? s.dt : s.cfl * dx / flow.speed();
-  const int steps = std::max(1, static_cast<int>(std::ceil(s.time_end / dt_wanted - 1e-9)));
-  const double dt = s.time_end / steps;  // land exactly on time.end
+  const int steps = s.bench ? s.warmup_steps + s.timed_steps : std::max(1, static_cast<int>(std::ceil(s.time_end / dt_wanted - 1e-9)));
+  const double dt = s.bench ? dt_wanted : s.time_end / steps;  // land exactly on time.end
 
   PhaseTimer timer(projectionPhases());
   Particles<Dim> P = makeLatticeParticles<Dim>(comm, box, cells, s.perturbation, 1, InitialLayout::Blocks);
@@ -224,7 +342,13 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
   double ke_previous = flowErrors(comm, solver.particles(), flow, 0.0).kinetic_energy, ke_initial = ke_previous;
   bool ke_monotone = true, finite = true;
   const double loop_start = MPI_Wtime();
+  double timed_start = loop_start, warmup_s = 0.0;
   for (int n = 1; n <= steps && !solver.failed(); ++n) {
+    if (s.bench && n == s.warmup_steps + 1) {  // the figure of merit counts the timed steps only
+      warmup_s = MPI_Wtime() - loop_start;
+      timer.reset();
+      timed_start = MPI_Wtime();
+    }
     solver.step();
     {
       auto t = timer.time("diagnostics");
@@ -245,7 +369,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
                    solver.time(), el, el / n * (steps - n), solver.helmholtzIterations().max, solver.poissonIterations().max);
     }
   }
-  const double loop_s = MPI_Wtime() - loop_start;
+  const double loop_s = MPI_Wtime() - loop_start, timed_s = MPI_Wtime() - timed_start;
   const FlowErrors err = flowErrors(comm, solver.particles(), flow, solver.time());
   long long n_local = solver.particles().n_owned, n_total = 0;
   MPI_Allreduce(&n_local, &n_total, 1, MPI_LONG_LONG, MPI_SUM, comm);
@@ -299,20 +423,27 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
   }
   r["neighbors"]["rebuilds"] = solver.rebuilds();
   r["neighbors"]["repartitions"] = solver.repartitions();
-  r["fom"]["particle_steps_per_s"] = loop_s > 0 ? static_cast<double>(n_total) * solver.steps() / loop_s : 0.0;
-  r["fom"]["definition"] = "particles x steps / time.step_loop_s";
+  if (!s.bench) {
+    r["fom"]["particle_steps_per_s"] = loop_s > 0 ? static_cast<double>(n_total) * solver.steps() / loop_s : 0.0;
+    r["fom"]["definition"] = "particles x steps / time.step_loop_s";
+  }
   BuildInfo::describe(r["build"], ranks);
   r["checks"]["solves_converged"] = converged ? "PASSED" : "FAILED";
   r["checks"]["fields_finite"] = finite ? "PASSED" : "FAILED";
   r["checks"]["all_steps_run"] = complete ? "PASSED" : "FAILED";
-  const bool valid = converged && finite && complete;
+  bool valid = converged && finite && complete;
+  if (s.bench) valid = benchmarkSection(comm, r, s, solver, err, n_total, timed_s, warmup_s, t_start, phases, timer.names()) && valid;
   r["valid"] = valid;
-  if (!valid) r["failure"] = converged ? (finite ? "run stopped early" : "non-finite fields") : solver.failure();
+  if (!(converged && finite && complete)) r["failure"] = converged ? (finite ? "run stopped early" : "non-finite fields") : solver.failure();
 
   if (rank == 0) {
-    if (!valid) std::fprintf(stderr, "isph %s: FAILED: %s\n", scene.c_str(), converged ? "non-finite fields" : solver.failure().c_str());
+    if (!(converged && finite && complete))
+      std::fprintf(stderr, "isph %s: FAILED: %s\n", scene.c_str(), converged ? "non-finite fields" : solver.failure().c_str());
     std::fprintf(stderr, "isph %s: %lld particles, %d steps, velocity error %.3e (relative %.3e), %.2f s\n", scene.c_str(), n_total, solver.steps(),
                  err.velocity_rms, err.velocity_rms_relative, total_s);
+    if (s.bench)
+      std::fprintf(stderr, "isph %s: FOM %.4g particle-steps/s over %d timed steps (%.2f s): %s\n", scene.c_str(),
+                   static_cast<double>(n_total) * s.timed_steps / timed_s, s.timed_steps, timed_s, valid ? "VALID" : "INVALID");
     const std::string text = report.str();
     std::fputs(text.c_str(), stdout);
     if (!options.output_dir.empty()) {
@@ -329,6 +460,8 @@ public:
   FlowScene(std::string name, int dim, double viscosity, double time_end, int resolution)
       : name_(std::move(name)), dim_(dim), viscosity_(viscosity), time_end_(time_end), resolution_(resolution) {}
   std::string description() const override {
+    if (name_ == "bench_3d")
+      return "benchmark: 3D ABC flow sized per rank, warm-up then timed steps, FOM particle-steps/s, VALID or INVALID";
     return dim_ == 2 ? "2D Taylor-Green vortex in the periodic box [0, 2 pi]^2, against its exact solution"
                      : "3D decaying ABC (Beltrami) flow, A = B = C = flow.amplitude, in [0, 2 pi]^3, against its exact solution";
   }
@@ -353,6 +486,18 @@ public:
     p.sublist("partition").set("imbalance", 1.2, "repartition with Zoltan2 when max/mean particles per rank exceeds this");
     p.sublist("progress").set("every", 10, "a progress line on stderr every this many steps (0: none)");
     p.sublist("output").set("every", 0, "HDF5 + XDMF particle output every this many steps (0: none; needs --output)");
+    if (name_ == "bench_3d") {
+      Teuchos::ParameterList& b = p.sublist("benchmark");
+      b.set("particles_per_rank", 30000, "problem size per rank: the global lattice is round(cbrt(ranks x this)) per side");
+      b.set("warmup_steps", 3, "untimed steps before the timed ones");
+      b.set("timed_steps", 30, "timed steps (official setting)");
+      b.set("min_timed_seconds", 60.0, "the timed steps must last at least this long to be VALID (official)");
+      b.set("quick", false, "true: quick_timed_steps and quick_min_timed_seconds (a VALID-for-testing run)");
+      b.set("quick_timed_steps", 5, "timed steps of the quick setting");
+      b.set("quick_min_timed_seconds", 1.0, "minimum timed duration of the quick setting");
+      b.set("error_threshold", 1e-2, "relative RMS velocity error against the exact ABC solution must be below this");
+      b.set("divergence_threshold", 1e-2, "max |div u| h / |u|max after the projection must be below this");
+    }
     p.sublist("solver").set("helmholtz", solverDefaults("GMRES"), "Helmholtz predictor: solver, preconditioner.reuse, Belos, MueLu");
     Teuchos::ParameterList poisson = solverDefaults("GMRES");
     poisson.set("null_space", std::string("pin"), "periodic boxes: pin (one row dp = 0) or shift (diagonal += null_space_shift |diagonal|)");
@@ -391,5 +536,6 @@ private:
 
 std::unique_ptr<Scene> makeTaylorGreenScene() { return std::make_unique<FlowScene>("taylor_green_2d", 2, 1.0, 0.5, 64); }
 std::unique_ptr<Scene> makeAbcScene() { return std::make_unique<FlowScene>("abc_3d", 3, 0.1, 1.0, 24); }
+std::unique_ptr<Scene> makeBenchScene() { return std::make_unique<FlowScene>("bench_3d", 3, 0.1, 1.0, 32); }
 
 } // namespace Isph

@@ -123,7 +123,34 @@ public:
   const IterationCount& poissonIterations() const { return poisson_its_; }
   bool failed() const { return !failure_.empty(); }
   const std::string& failure() const { return failure_; }
-  /// Largest |div u| after the last projection, relative to |u|_max / h (a diagnostic).
+  /// Solves the last Poisson system again from the same right-hand side and zero guess: the
+  /// largest difference from the first solution relative to its largest value, and whether the
+  /// iteration counts agree (a reproducibility diagnostic; 0 and true on a deterministic build).
+  std::pair<double, bool> reproducePoisson() {
+    const int n = P_.n_owned;
+    ColumnsView again("Isph::Projection::reproduce", n, 1);
+    const auto st = sys_.solvePoisson(b_, again);
+    if (s_.singular_poisson) removeWeightedMean(Kokkos::subview(again, Kokkos::ALL(), 0));
+    const auto first = dp_cols_;
+    double d[2] = {0.0, 0.0};
+    Kokkos::parallel_reduce("Isph::Projection::reproduceDiff", Policy(0, n), KOKKOS_LAMBDA(int i, double& m) {
+      m = Kokkos::Experimental::fmax(m, Kokkos::Experimental::fabs(again(i, 0) - first(i, 0)));
+    }, Kokkos::Max<double>(d[0]));
+    Kokkos::parallel_reduce("Isph::Projection::reproduceMax", Policy(0, n), KOKKOS_LAMBDA(int i, double& m) {
+      m = Kokkos::Experimental::fmax(m, Kokkos::Experimental::fabs(first(i, 0)));
+    }, Kokkos::Max<double>(d[1]));
+    MPI_Allreduce(MPI_IN_PLACE, d, 2, MPI_DOUBLE, MPI_MAX, comm_);
+    return {d[1] > 0.0 ? d[0] / d[1] : d[0], st.iterations == last_poisson_iterations_};
+  }
+  /// Neighbour pairs of the owned rows, summed over ranks (for the bandwidth model).
+  long long globalPairs() const {
+    long long p = static_cast<long long>(disc_.neighbors().numPairs());
+    MPI_Allreduce(MPI_IN_PLACE, &p, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+    return p;
+  }
+
+  /// What is left of the divergence constraint after the last projection,
+  /// max |div u^{n+1} - dt/2 tr(grad u grad u)| h / |u|_max (a diagnostic).
   double divergenceAfterProjection() const { return divergence_; }
 
 private:
@@ -239,7 +266,9 @@ private:
     // the volumes (nearly the left null vector) allow. The shift sends it into the constant.
     if (s_.singular_poisson) removeWeightedMean(Kokkos::subview(b_, Kokkos::ALL(), 0));
     sys_.fillPoisson(rows_);
-    record(sys_.solvePoisson(b_, dp_cols_), poisson_its_, "Poisson");
+    const auto st = sys_.solvePoisson(b_, dp_cols_);
+    last_poisson_iterations_ = st.iterations;
+    record(st, poisson_its_, "Poisson");
   }
 
   void correct() {
@@ -263,12 +292,18 @@ private:
       for (int d = 0; d < Dim; ++d) u(i, d) = us(i, d) - dt_rho * grad(i, d);
     });
     if (s_.singular_poisson) removeWeightedMean(P_.p);  // report pressure with zero mean
+    // diagnostic: what is left of the constraint the projection imposed (see the class comment)
     disc_.halo().update(P_.u);
     disc_.divergence(P_, P_.u, div_);
     double dmax = 0.0;
     const auto div = div_;
+    const auto gu = grad_u_;
+    const double half_dt = 0.5 * s_.dt;
     Kokkos::parallel_reduce("Isph::Projection::divergence", Policy(0, n), KOKKOS_LAMBDA(int i, double& m) {
-      m = Kokkos::Experimental::fmax(m, Kokkos::Experimental::fabs(div(i)));
+      double tr = 0.0;
+      for (int a = 0; a < Dim; ++a)
+        for (int c = 0; c < Dim; ++c) tr += gu(i, a, c) * gu(i, c, a);
+      m = Kokkos::Experimental::fmax(m, Kokkos::Experimental::fabs(div(i) - half_dt * tr));
     }, Kokkos::Max<double>(dmax));
     MPI_Allreduce(MPI_IN_PLACE, &dmax, 1, MPI_DOUBLE, MPI_MAX, comm_);
     max_speed_ = maxSpeed();
@@ -406,7 +441,7 @@ private:
   Partitioner<Dim> partitioner_;
   PhaseTimer& timer_;
   double time_ = 0.0, max_displacement_ = 0.0, divergence_ = 0.0, max_speed_ = 0.0, skin_ = 0.0;
-  int steps_ = 0, rebuilds_ = 0, repartitions_ = 0;
+  int steps_ = 0, rebuilds_ = 0, repartitions_ = 0, last_poisson_iterations_ = 0;
   IterationCount helmholtz_its_, poisson_its_;
   std::string failure_;
   ScalarView<MemSpace> rows_, div_, dp_, comp_;

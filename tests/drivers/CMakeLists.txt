@@ -21,3 +21,6 @@ add_test(NAME driver.output
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_output.py $<TARGET_FILE:isph>
                  ${PROJECT_SOURCE_DIR}/drivers/scenes/taylor_green_2d.yaml $<$<BOOL:${ISPH_PVPYTHON}>:${ISPH_PVPYTHON}>)
 set_tests_properties(driver.output PROPERTIES LABELS "driver;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}")
+add_test(NAME driver.bench_quick
+         COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bench.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes/bench_3d.yaml)
+set_tests_properties(driver.bench_quick PROPERTIES LABELS "driver;mpi;bench" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 600)

@@ -1,0 +1,32 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""Benchmark mode at 2 ranks, quick setting: the report is VALID with every check PASSED and the
+figures a user ranks machines by; an impossible threshold makes it INVALID (exit 1), still with
+its numbers and the failed check named."""
+import sys
+from flowtest import check, finish, run
+
+isph, deck = sys.argv[1], sys.argv[2]
+quick = ["benchmark.quick=true", "benchmark.particles_per_rank=3000", "progress.every=0"]
+code, rep, err = run(isph, deck, quick, np=2)
+check(code == 0 and rep is not None, f"quick benchmark exits 0 {err[-300:]}")
+if rep:
+    b = rep["benchmark"]
+    check(b["result"] == "VALID", f"result {b['result']}")
+    for name, c in b["checks"].items():
+        check(c["result"] == "PASSED", f"check {name}: {c['detail']}")
+    check(b["fom"]["particle_steps_per_s"] > 0 and abs(b["fom"]["per_rank"] * 2 - b["fom"]["particle_steps_per_s"]) < 1e-6 * b["fom"]["particle_steps_per_s"],
+          f"FOM {b['fom']['particle_steps_per_s']:.4g} particle-steps/s, per rank half of it")
+    check(b["problem"]["particles_global"] == b["problem"]["resolution"] ** 3, "global problem is the lattice")
+    check(abs(b["problem"]["particles_per_rank_mean"] - 3000) < 0.2 * 3000, f"about 3000 particles per rank ({b['problem']['particles_per_rank_mean']})")
+    check(b["bandwidth"]["stream_triad_bytes_per_s"] > 1e8, f"STREAM triad {b['bandwidth']['stream_triad_bytes_per_s']:.3g} B/s")
+    shares = sum(p["fraction_of_step"] for p in b["phases"].values())
+    check(0.8 < shares <= 1.01, f"phase fractions sum to {shares:.3f} of the timed steps")
+    check(b["memory"]["high_water_bytes_per_particle"] > 0, "memory high-water reported")
+    check(rep["build"]["ranks"] == 2 and rep["build"]["git"], "provenance")
+code, rep, err = run(isph, deck, quick + ["benchmark.error_threshold=1e-9"], np=2)
+check(code == 1 and rep is not None and rep["benchmark"]["result"] == "INVALID", f"impossible threshold: INVALID, exit {code}")
+if rep:
+    check(rep["benchmark"]["checks"]["verification_error"]["result"] == "FAILED", "the failed check is named")
+    check(rep["benchmark"]["fom"]["particle_steps_per_s"] > 0, "an INVALID run still reports its FOM")
+finish("bench")
