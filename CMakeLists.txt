@@ -40,6 +40,12 @@ else()
   # Debian's Kokkos::kokkos target points at a non-existent include path; use the variables.
   target_include_directories(isph_kokkos SYSTEM INTERFACE ${Trilinos_INCLUDE_DIRS})
   target_link_libraries(isph_kokkos INTERFACE ${Kokkos_LIBRARIES})
+  # A Trilinos built with Kokkos OpenMP (ci/build-trilinos-openmp; select it with
+  # -DTrilinos_ROOT=PREFIX): code that includes Kokkos must then be compiled with OpenMP.
+  if(Kokkos_DEVICES MATCHES "OPENMP")
+    find_package(OpenMP REQUIRED COMPONENTS CXX)
+    target_link_libraries(isph_kokkos INTERFACE OpenMP::OpenMP_CXX)
+  endif()
   set(ISPH_KOKKOS_SOURCE "Trilinos ${Trilinos_VERSION} (${Kokkos_DEVICES})")
 endif()
 message(STATUS "isph: Kokkos from ${ISPH_KOKKOS_SOURCE}")
