@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 
 namespace Isph {
 
@@ -114,6 +115,8 @@ std::string closestMatch(const std::string& word, const std::vector<std::string>
 }
 
 Teuchos::ParameterList readDeckFile(const std::string& path) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) throw DeckError("cannot read deck '" + path + "': not a regular file");
   std::ifstream in(path);
   if (!in) throw DeckError("cannot read deck '" + path + "': " + std::strerror(errno));
   std::stringstream text;
@@ -125,6 +128,8 @@ Teuchos::ParameterList readDeckFile(const std::string& path) {
   } catch (const std::exception& e) {
     std::string what = e.what();
     if (what.size() > 400) what = what.substr(0, 400) + "...";
+    for (char& c : what)  // the parser echoes the input: keep the message printable
+      if ((c < 32 && c != '\n' && c != '\t') || static_cast<unsigned char>(c) > 126) c = '?';
     throw DeckError("deck '" + path + "' is not a valid YAML deck: " + what);
   }
 }

@@ -24,3 +24,6 @@ set_tests_properties(driver.output PROPERTIES LABELS "driver;mpi" PROCESSORS 2 E
 add_test(NAME driver.bench_quick
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bench.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes/bench_3d.yaml)
 set_tests_properties(driver.bench_quick PROPERTIES LABELS "driver;mpi;bench" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 600)
+add_test(NAME driver.bad_input
+         COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes)
+set_tests_properties(driver.bad_input PROPERTIES LABELS "driver;input" ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 600)

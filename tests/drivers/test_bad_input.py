@@ -1,0 +1,93 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""Malformed input to the isph driver: every case must exit with code 2 (not crash, hang or run)
+and say what is wrong, naming the key and what it expects."""
+import os, subprocess, sys, tempfile
+from flowtest import ENV, check, finish
+
+isph, scenes = sys.argv[1], sys.argv[2]
+tg = os.path.join(scenes, "taylor_green_2d.yaml")
+bench = os.path.join(scenes, "bench_3d.yaml")
+tmp = tempfile.mkdtemp()
+
+
+def deck(text, name=None):
+    path = os.path.join(tmp, name or f"deck{len(os.listdir(tmp))}.yaml")
+    with open(path, "w" if isinstance(text, str) else "wb") as f:
+        f.write(text)
+    return path
+
+
+TG = "isph:\n  scene: taylor_green_2d\n"
+cases = [
+    # the file itself
+    ([os.path.join(tmp, "missing.yaml")], "cannot read deck"),
+    ([tmp], "cannot read deck"),  # a directory
+    ([deck("")], "is empty"),
+    ([deck("   \n\n")], "is empty"),
+    ([deck("isph: [unclosed\n")], "not a valid YAML deck"),
+    ([deck(b"\x00\x01\x02\xff\xfe")], "not a valid YAML deck"),
+    ([deck("isph:\n  scene: taylor_green_2d\n   resolution: 3\n")], "not a valid YAML deck"),  # bad indentation
+    ([deck("just a sentence\n")], "not a valid YAML deck"),
+    # scene
+    ([deck("isph:\n  resolution: 32\n")], "no `scene: NAME` key"),
+    ([deck("isph:\n  scene: taylor_green\n")], "did you mean 'taylor_green_2d'"),
+    ([deck("isph:\n  scene: 3\n")], "no `scene: NAME` key"),
+    # keys
+    ([deck(TG + "  resolutoin: 32\n")], "did you mean 'resolution'"),
+    ([deck(TG + "  fluid:\n    viscosty: 1.0\n")], "did you mean 'fluid.viscosity'"),
+    ([deck(TG + "  time:\n    ende: 1.0\n")], "did you mean 'time.end'"),
+    ([deck(TG + "  colour: blue\n")], "unknown key 'colour'"),
+    # types
+    ([deck(TG + "  resolution: many\n")], "'resolution' expects an integer"),
+    ([deck(TG + "  resolution: 32.5\n")], "'resolution' expects an integer"),
+    ([deck(TG + "  fluid: 1.0\n")], "'fluid' expects a map"),
+    ([deck(TG + "  time:\n    end: soon\n")], "'time.end' expects a number"),
+    ([deck(TG + "  fluid:\n    viscosity:\n      value: 1\n")], "'fluid.viscosity' expects a number, got a map"),
+    ([deck(TG + "  solver:\n    poisson:\n      MueLu: 3\n")], "'solver.poisson.MueLu' expects a map"),
+    # values
+    ([tg, "--set", "fluid.viscosity=-1"], "fluid.viscosity must be > 0"),
+    ([tg, "--set", "fluid.density=0"], "fluid.density must be > 0"),
+    ([tg, "--set", "resolution=-8"], "resolution must be at least 8"),
+    ([tg, "--set", "resolution=6"], "resolution must be at least 8"),
+    ([tg, "--set", "time.end=0"], "time.end must be > 0"),
+    ([tg, "--set", "time.dt=-0.1"], "time.dt must be >= 0"),
+    ([tg, "--set", "time.cfl=0"], "time.cfl must be > 0 when time.dt is 0"),
+    ([tg, "--set", "time.theta=0.2"], "time.theta must be in [0.5, 1]"),
+    ([tg, "--set", "kernel.h_over_dx=0.8"], "kernel.h_over_dx must be in [1, 4]"),
+    ([tg, "--set", "kernel.name=cubic"], "kernel.name must be wendland_c2 or wendland_c4"),
+    ([tg, "--set", "resolution=8", "--set", "kernel.h_over_dx=2.5"], "must not exceed half the periodic box"),
+    ([tg, "--set", "neighbors.skin=-1"], "neighbors.skin must be >= 0"),
+    ([tg, "--set", "neighbors.rebuild=sometimes"], "neighbors.rebuild must be skin or every_step"),
+    ([tg, "--set", "neighbors.skin=0"], "neighbors.rebuild: skin needs neighbors.skin > 0"),
+    ([tg, "--set", "perturbation=0.7"], "perturbation must be in [0, 0.5]"),
+    ([tg, "--set", "shifting.coefficient=2"], "shifting.coefficient must be in [0, 0.5]"),
+    ([tg, "--set", "partition.imbalance=0.5"], "partition.imbalance must be >= 1"),
+    ([tg, "--set", "solver.poisson.solver=CGS"], "solver.poisson.solver must be GMRES or CG"),
+    ([tg, "--set", "solver.helmholtz.preconditioner.reuse=always"], "preconditioner.reuse must be refresh, keep or rebuild"),
+    ([tg, "--set", "solver.poisson.null_space=ignore"], "solver.poisson.null_space must be shift or pin"),
+    ([tg, "--set", "solver.poisson.null_space_shift=0"], "null_space_shift must be in (0, 1e-3)"),
+    ([tg, "--set", "output.every=5"], "output.every > 0 needs --output DIR"),
+    ([tg, "--set", "flow.amplitude=nan"], "--set flow.amplitude expects a number"),
+    ([tg, "--set", "flow.amplitude=1e999"], "--set flow.amplitude expects a number"),
+    ([bench, "--set", "benchmark.particles_per_rank=10"], "benchmark.particles_per_rank must be at least 1000"),
+    ([bench, "--set", "benchmark.quick=yes"], "--set benchmark.quick expects true or false"),
+    # the command line
+    ([tg, "--set", "resolution"], "--set expects key=value"),
+    ([tg, "--set"], "--set needs a value"),
+    ([tg, tg], "more than one deck"),
+    ([], "no deck given"),
+    ([tg, "--frobnicate"], "unknown option '--frobnicate'"),
+    ([tg, "--set", "time=1"], "'time' is a map of keys"),
+]
+for args, message in cases:
+    try:
+        p = subprocess.run([isph] + args, capture_output=True, text=True, errors="strict", env=ENV, timeout=60)
+        ok = p.returncode == 2 and message in p.stderr
+        said = p.stderr.strip().splitlines()[-1][:160] if p.stderr.strip() else "(nothing)"
+        check(ok, f"{' '.join(os.path.basename(a) for a in args)!r}: exit {p.returncode}, {said!r}" + ("" if ok else f"; wanted {message!r}"))
+    except subprocess.TimeoutExpired:
+        check(False, f"{args!r} hangs")
+print(f"{len(cases)} malformed inputs")
+check(len(cases) >= 30, "at least 30 malformed inputs")
+finish("bad input")
