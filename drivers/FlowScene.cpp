@@ -50,6 +50,7 @@ struct FlowSettings {
   bool bench = false, quick = false;
   int particles_per_rank = 0, warmup_steps = 0, timed_steps = 0;
   double min_timed_s = 0.0, error_threshold = 0.0, divergence_threshold = 0.0;
+  double energy_growth = 2.0, neighbor_factor = 4.0;
 };
 
 void require(bool ok, const std::string& message) {
@@ -75,6 +76,10 @@ FlowSettings checkedSettings(const Teuchos::ParameterList& d) {
   s.imbalance = d.sublist("partition").get<double>("imbalance");
   s.progress_every = d.sublist("progress").get<int>("every");
   s.output_every = d.sublist("output").get<int>("every");
+  s.energy_growth = d.sublist("checks").get<double>("energy_growth");
+  s.neighbor_factor = d.sublist("checks").get<double>("neighbor_factor");
+  require(s.energy_growth > 1.0, "checks.energy_growth must be > 1");
+  require(s.neighbor_factor > 1.0, "checks.neighbor_factor must be > 1");
   require(s.resolution >= 8, "resolution must be at least 8 particles per side, got " + std::to_string(s.resolution));
   require(s.perturbation >= 0.0 && s.perturbation <= 0.5, "perturbation must be in [0, 0.5] spacings");
   require(s.kernel == "wendland_c2" || s.kernel == "wendland_c4", "kernel.name must be wendland_c2 or wendland_c4, got '" + s.kernel + "'");
@@ -324,6 +329,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& setting
   ps.imbalance_threshold = s.imbalance;
   ps.shifting = s.shifting;
   ps.speed = flow.speed();
+  ps.neighbor_factor = s.neighbor_factor;
   ps.singular_poisson = true;
   ps.null_space = deck.sublist("solver").sublist("poisson").get<std::string>("null_space");
   ps.null_space_shift = deck.sublist("solver").sublist("poisson").get<double>("null_space_shift");
@@ -341,6 +347,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& setting
   const double dt_explicit = 0.125 * w.h * w.h / s.viscosity;
   double ke_previous = flowErrors(comm, solver.particles(), flow, 0.0).kinetic_energy, ke_initial = ke_previous;
   bool ke_monotone = true, finite = true;
+  std::string energy_failure;
   const double loop_start = MPI_Wtime();
   double timed_start = loop_start, warmup_s = 0.0;
   for (int n = 1; n <= steps && !solver.failed(); ++n) {
@@ -357,8 +364,12 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& setting
       const double ke = f.ke * std::pow(2.0 * M_PI, Dim) / f.count;
       ke_monotone = ke_monotone && ke <= ke_previous * (1.0 + 1e-12);
       ke_previous = ke;
+      if (!finite) energy_failure = "step " + std::to_string(n) + ", phase diagnostics: non-finite kinetic energy or pressure";
+      else if (ke > s.energy_growth * ke_initial)
+        energy_failure = "step " + std::to_string(n) + ", phase diagnostics: kinetic energy grew to " + std::to_string(ke / ke_initial) +
+                         " times its initial value (checks.energy_growth = " + std::to_string(s.energy_growth) + ")";
     }
-    if (!finite) break;
+    if (!energy_failure.empty()) break;
     if (output && (n % s.output_every == 0 || n == steps)) {
       auto t = timer.time("output");
       output->write(solver.particles(), n, solver.time());
@@ -376,7 +387,8 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& setting
   const auto phases = timer.reduce(comm);
   const double total_s = MPI_Wtime() - t_start;
 
-  const bool converged = !solver.failed();
+  const bool converged = !solver.failed() && energy_failure.empty();
+  const std::string failure = solver.failed() ? solver.failure() : energy_failure;
   const bool complete = solver.steps() == steps;
   YamlNode report;
   YamlNode& r = report["isph"];
@@ -428,17 +440,17 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& setting
     r["fom"]["definition"] = "particles x steps / time.step_loop_s";
   }
   BuildInfo::describe(r["build"], ranks);
-  r["checks"]["solves_converged"] = converged ? "PASSED" : "FAILED";
+  r["checks"]["healthy"] = converged ? "PASSED" : "FAILED";
   r["checks"]["fields_finite"] = finite ? "PASSED" : "FAILED";
   r["checks"]["all_steps_run"] = complete ? "PASSED" : "FAILED";
   bool valid = converged && finite && complete;
   if (s.bench) valid = benchmarkSection(comm, r, s, solver, err, n_total, timed_s, warmup_s, t_start, phases, timer.names()) && valid;
   r["valid"] = valid;
-  if (!(converged && finite && complete)) r["failure"] = converged ? (finite ? "run stopped early" : "non-finite fields") : solver.failure();
+  if (!(converged && finite && complete)) r["failure"] = converged ? (finite ? "run stopped early" : "non-finite fields") : failure;
 
   if (rank == 0) {
     if (!(converged && finite && complete))
-      std::fprintf(stderr, "isph %s: FAILED: %s\n", scene.c_str(), converged ? "non-finite fields" : solver.failure().c_str());
+      std::fprintf(stderr, "isph %s: FAILED: %s\n", scene.c_str(), converged ? "non-finite fields" : failure.c_str());
     std::fprintf(stderr, "isph %s: %lld particles, %d steps, velocity error %.3e (relative %.3e), %.2f s\n", scene.c_str(), n_total, solver.steps(),
                  err.velocity_rms, err.velocity_rms_relative, total_s);
     if (s.bench)
@@ -486,6 +498,8 @@ public:
     p.sublist("partition").set("imbalance", 1.2, "repartition with Zoltan2 when max/mean particles per rank exceeds this");
     p.sublist("progress").set("every", 10, "a progress line on stderr every this many steps (0: none)");
     p.sublist("output").set("every", 0, "HDF5 + XDMF particle output every this many steps (0: none; needs --output)");
+    p.sublist("checks").set("energy_growth", 2.0, "stop when the kinetic energy exceeds this times its initial value");
+    p.sublist("checks").set("neighbor_factor", 4.0, "stop when a particle has this many times the neighbours of a uniform lattice");
     if (name_ == "bench_3d") {
       Teuchos::ParameterList& b = p.sublist("benchmark");
       b.set("particles_per_rank", 30000, "problem size per rank: the global lattice is round(cbrt(ranks x this)) per side");

@@ -68,7 +68,24 @@ struct System {
       throw std::invalid_argument("solver." + name + ".preconditioner.reuse must be refresh, keep or rebuild, got '" + reuse + "'");
   }
 
+  /// A Trilinos exception (a breakdown in MueLu's setup or Belos) is a failed solve, reported
+  /// with its message, not a crash.
   SolveStats solve(const ColumnsView& rhs, const ColumnsView& guess, const Teuchos::RCP<mv_t>& coordinates) {
+    try {
+      return trySolve(rhs, guess, coordinates);
+    } catch (const std::exception& e) {
+      SolveStats s;
+      s.converged = false;
+      std::string what = e.what();
+      const auto last = what.find_last_of('\n', what.find_last_not_of("\n "));
+      s.message = what.substr(last == std::string::npos ? 0 : last + 1, 300);
+      M = Teuchos::null;  // rebuilt at the next solve
+      problem = Teuchos::null;
+      return s;
+    }
+  }
+
+  SolveStats trySolve(const ColumnsView& rhs, const ColumnsView& guess, const Teuchos::RCP<mv_t>& coordinates) {
     SolveStats s;
     const int m = static_cast<int>(rhs.extent(1));
     if (b.is_null() || static_cast<int>(b->getNumVectors()) != m) {

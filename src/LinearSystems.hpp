@@ -21,6 +21,7 @@ struct SolveStats {
   bool converged = true;
   double setup_seconds = 0.0;  ///< preconditioner build or refresh
   double solve_seconds = 0.0;
+  std::string message;  ///< why a solve failed, when a library said so
 };
 
 /// How the Poisson system of a fully periodic box loses its constant null space.

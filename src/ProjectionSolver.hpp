@@ -32,6 +32,7 @@ struct ProjectionSettings {
   double imbalance_threshold = 1.2;  ///< repartition when max/mean owned particles exceeds it
   double shifting = 0.0;         ///< Xu et al. coefficient C (0: no shifting)
   double speed = 1.0;            ///< velocity scale for the shifting amplitude U dt
+  double neighbor_factor = 4.0;  ///< stop when a particle has this many times the expected neighbours
   bool singular_poisson = true;  ///< fully periodic: constant null space
   std::string null_space = "pin";    ///< pin (one row) or shift (regularise the diagonal)
   double null_space_shift = 1e-8;    ///< relative diagonal shift
@@ -75,6 +76,7 @@ public:
     // 1. neighbours: a new halo, list and matrix pattern when the skin is used up; else the
     //    ghosts follow their owners
     if (rebuildDue()) rebuild();
+    if (failed()) return;
     {
       auto t = timer_.time("advection");
       moveToMidpoint();
@@ -93,12 +95,16 @@ public:
     {
       auto t = timer_.time("helmholtz");
       predict();
+      checkFinite(ustar_cols_, "Helmholtz", "the predicted velocity u*");
     }
+    if (failed()) return;
     // 4. pressure increment: -L dp = -(rho/dt) (div u* - dt/2 tr(grad u^n grad u^n))
     {
       auto t = timer_.time("poisson");
       pressureIncrement();
+      checkFinite(dp_cols_, "Poisson", "the pressure increment");
     }
+    if (failed()) return;
     // 5. correction: u^{n+1} = u* - dt/rho grad dp, p^{n+1} = p^n + dp
     {
       auto t = timer_.time("projection");
@@ -108,7 +114,9 @@ public:
     {
       auto t = timer_.time("advection");
       advect();
+      checkPositions();
     }
+    if (failed()) return;
     time_ += s_.dt;
     ++steps_;
   }
@@ -188,6 +196,12 @@ private:
     if (steps_ == 0) max_speed_ = maxSpeed();
     // room for the half step to the midpoint, whatever the configured skin
     skin_ = std::max(s_.skin, 1.1 * s_.dt * max_speed_);
+    for (int d = 0; d < Dim; ++d)  // periodic images need the box to hold two cutoffs
+      if (box_.periodic[d] && 2.0 * (disc_.kernel().radius() + skin_) > box_.length(d)) {
+        fail("neighbors", "particles move " + std::to_string(s_.dt * max_speed_) + " per step: with the kernel support that exceeds half the periodic box (" +
+                              std::to_string(0.5 * box_.length(d)) + "); lower time.dt or time.cfl");
+        return;
+      }
     disc_.setSkin(skin_);
     disc_.rebuild(P_);
     const int n = P_.n_owned;
@@ -206,6 +220,7 @@ private:
       ns.pin_row = findGid(0);
     }
     sys_.setPattern(pattern, coords_, ns);
+    checkNeighborCounts();
     max_displacement_ = 0.0;
   }
 
@@ -363,11 +378,74 @@ private:
     max_displacement_ = std::sqrt(m);
   }
 
+  /// Stops the run (failure_, the same on every rank) if v has a NaN or Inf in an owned row.
+  template <class View> void checkFinite(const View& v, const char* phase, const char* what) {
+    long long bad = 0;
+    const int m = static_cast<int>(v.extent(1));
+    Kokkos::parallel_reduce("Isph::Projection::checkFinite", Policy(0, P_.n_owned), KOKKOS_LAMBDA(int i, long long& a) {
+      for (int c = 0; c < m; ++c)
+        if (!Kokkos::Experimental::isfinite(v(i, c))) {
+          ++a;
+          break;
+        }
+    }, bad);
+    MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+    if (bad > 0) fail(phase, "non-finite values in " + std::string(what) + " at " + std::to_string(bad) + " particles");
+  }
+
+  /// Positions finite, and no particle further than half a box from where the step began (a
+  /// blown-up step), nor outside the box along a non-periodic direction.
+  void checkPositions() {
+    const auto x = P_.x;
+    const auto x_old = x_old_;
+    const Box<Dim> box = box_;
+    long long bad[2] = {0, 0};
+    Kokkos::parallel_reduce("Isph::Projection::checkPositions", Policy(0, P_.n_owned), KOKKOS_LAMBDA(int i, long long& a) {
+      for (int d = 0; d < Dim; ++d) {
+        const double v = x(i, d);
+        const bool outside = !box.periodic[d] && (v < box.lo[d] - 0.5 * box.length(d) || v > box.hi[d] + 0.5 * box.length(d));
+        if (!Kokkos::Experimental::isfinite(v) || Kokkos::Experimental::fabs(v - x_old(i, d)) > 0.5 * box.length(d) || outside) {
+          ++a;
+          break;
+        }
+      }
+    }, bad[0]);
+    MPI_Allreduce(MPI_IN_PLACE, bad, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+    if (bad[0] > 0)
+      fail("advection", std::to_string(bad[0]) + " particles left the domain or moved more than half a box in one step (non-finite or blown-up velocity)");
+  }
+
+  /// At a rebuild: the fullest neighbourhood against what a uniform lattice would have.
+  void checkNeighborCounts() {
+    const auto off = disc_.neighbors().offset;
+    size_t most = 0;
+    Kokkos::parallel_reduce("Isph::Projection::checkNeighbors", Policy(0, P_.n_owned), KOKKOS_LAMBDA(int i, size_t& a) {
+      const size_t c = off(i + 1) - off(i);
+      a = c > a ? c : a;
+    }, Kokkos::Max<size_t>(most));
+    unsigned long long m = most;
+    MPI_Allreduce(MPI_IN_PLACE, &m, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, comm_);
+    long long n = P_.n_owned, total = 0;
+    MPI_Allreduce(&n, &total, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+    double volume = 1.0;
+    for (int d = 0; d < Dim; ++d) volume *= box_.length(d);
+    const double rc = disc_.cutoff(), ball = Dim == 2 ? M_PI * rc * rc : 4.0 / 3.0 * M_PI * rc * rc * rc;
+    const double expected = ball * static_cast<double>(total) / volume;
+    if (m > s_.neighbor_factor * expected + 1)
+      fail("neighbors", "a particle has " + std::to_string(m) + " neighbours, " + std::to_string(static_cast<double>(m) / expected) +
+                            " times the expected " + std::to_string(static_cast<int>(expected)) + " (particles clustering)");
+  }
+
+  void fail(const std::string& phase, const std::string& cause) {
+    if (failure_.empty()) failure_ = "step " + std::to_string(steps_ + 1) + ", phase " + phase + ": " + cause;
+  }
+
   void record(const SolveStats& s, IterationCount& count, const char* what) {
     count.add(s);
-    if (!s.converged && failure_.empty())
-      failure_ = std::string(what) + " solve did not converge at step " + std::to_string(steps_ + 1) + " (" + std::to_string(s.iterations) +
-                 " iterations, achieved tolerance " + std::to_string(s.achieved_tolerance) + ")";
+    if (!s.converged)
+      fail(what, std::string(what) + (s.message.empty() ? " solve did not converge (" + std::to_string(s.iterations) + " iterations, achieved tolerance " +
+                                                              std::to_string(s.achieved_tolerance) + ")"
+                                                        : " solve failed: " + s.message));
   }
 
   /// f -= sum V f / sum V over the owned particles of all ranks.
