@@ -6,6 +6,7 @@
 #include <kernels/WendlandC4.hpp>
 #include <src/AnalyticFlows.hpp>
 #include <src/BuildInfo.hpp>
+#include <src/Checkpoint.hpp>
 #include <src/Deck.hpp>
 #include <src/LatticeParticles.hpp>
 #include <src/ParticleOutput.hpp>
@@ -43,7 +44,7 @@ namespace {
 using Detail::FlowSums;
 
 struct FlowSettings {
-  int resolution, progress_every, output_every;
+  int resolution, progress_every, output_every, checkpoint_every;
   double perturbation, h_over_dx, skin, viscosity, density, amplitude, time_end, dt, cfl, theta, shifting, imbalance;
   std::string kernel, rebuild;
   // benchmark mode (scene bench_3d)
@@ -76,6 +77,8 @@ FlowSettings checkedSettings(const Teuchos::ParameterList& d) {
   s.imbalance = d.sublist("partition").get<double>("imbalance");
   s.progress_every = d.sublist("progress").get<int>("every");
   s.output_every = d.sublist("output").get<int>("every");
+  s.checkpoint_every = d.sublist("checkpoint").get<int>("every");
+  require(s.checkpoint_every >= 0, "checkpoint.every must be >= 0");
   s.energy_growth = d.sublist("checks").get<double>("energy_growth");
   s.neighbor_factor = d.sublist("checks").get<double>("neighbor_factor");
   require(s.energy_growth > 1.0, "checks.energy_growth must be > 1");
@@ -306,9 +309,35 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& setting
   const int steps = s.bench ? s.warmup_steps + s.timed_steps : std::max(1, static_cast<int>(std::ceil(s.time_end / dt_wanted - 1e-9)));
   const double dt = s.bench ? dt_wanted : s.time_end / steps;  // land exactly on time.end
 
-  PhaseTimer timer(projectionPhases());
-  Particles<Dim> P = makeLatticeParticles<Dim>(comm, box, cells, s.perturbation, 1, InitialLayout::Blocks);
-  {  // initial condition: the exact solution at t = 0
+  std::vector<std::string> phase_names = projectionPhases();
+  phase_names.push_back("checkpoint");
+  PhaseTimer timer(phase_names);
+  require(s.checkpoint_every == 0 || !options.output_dir.empty(), "checkpoint.every > 0 needs --output DIR");
+  if (!options.output_dir.empty()) makeOutputDirectory(comm, options.output_dir);
+  RestartPoint restart;
+  Particles<Dim> P;
+  double ke_restart = 0.0;
+  if (!options.restart.empty()) {  // resume: the particles, the step, the time and the partition
+    CheckpointData data;
+    CheckpointHeader h;
+    try {
+      h = readCheckpointFile(comm, options.restart, data);
+    } catch (const std::exception& e) {
+      throw DeckError(std::string("--restart: ") + e.what());
+    }
+    require(h.dimension == Dim, "--restart: the checkpoint is " + std::to_string(h.dimension) + "D, the scene " + std::to_string(Dim) + "D");
+    require(std::abs(h.dt - dt) <= 1e-14 * dt, "--restart: the checkpoint's time step " + std::to_string(h.dt) + " differs from the deck's " +
+                                                   std::to_string(dt) + " (same time.end, time.dt/time.cfl and resolution needed)");
+    require(h.step < steps, "--restart: the checkpoint is at step " + std::to_string(h.step) + ", the run has " + std::to_string(steps));
+    P = particlesFromCheckpoint<Dim>(data, rank);
+    restart.step = h.step;
+    restart.time = h.time;
+    restart.boxes = h.boxes;
+    ke_restart = h.kinetic_energy_initial;
+  } else {
+    P = makeLatticeParticles<Dim>(comm, box, cells, s.perturbation, 1, InitialLayout::Blocks);
+  }
+  if (options.restart.empty()) {  // initial condition: the exact solution at t = 0
     const auto x = P.x, u = P.u;
     const auto p = P.p;
     Kokkos::parallel_for("Isph::Flow::initial", Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i) {
@@ -334,7 +363,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& setting
   ps.null_space = deck.sublist("solver").sublist("poisson").get<std::string>("null_space");
   ps.null_space_shift = deck.sublist("solver").sublist("poisson").get<double>("null_space_shift");
   const Teuchos::ParameterList& sol = deck.sublist("solver");
-  ProjectionSolver<Dim, Kernel> solver(comm, box, w, ps, sol.sublist("helmholtz"), sol.sublist("poisson"), std::move(P), timer);
+  ProjectionSolver<Dim, Kernel> solver(comm, box, w, ps, sol.sublist("helmholtz"), sol.sublist("poisson"), std::move(P), timer, restart);
   std::unique_ptr<ParticleOutput<Dim>> output;
   if (s.output_every > 0) {
     require(!options.output_dir.empty(), "output.every > 0 needs --output DIR");
@@ -345,12 +374,23 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& setting
 
   // the step loop
   const double dt_explicit = 0.125 * w.h * w.h / s.viscosity;
-  double ke_previous = flowErrors(comm, solver.particles(), flow, 0.0).kinetic_energy, ke_initial = ke_previous;
+  double ke_previous = flowErrors(comm, solver.particles(), flow, solver.time()).kinetic_energy;
+  const double ke_initial = options.restart.empty() ? ke_previous : ke_restart;
+  auto checkpoint = [&](const std::string& name, int back) {  // back: steps to undo (a completed bad step)
+    CheckpointHeader h;
+    h.dimension = Dim;
+    h.step = solver.steps() - back;
+    h.time = solver.time() - back * dt;
+    h.dt = dt;
+    h.kinetic_energy_initial = ke_initial;
+    h.boxes = solver.partitionBoxes();
+    writeCheckpointFile(comm, options.output_dir + "/" + name, h, checkpointData(solver.particles()));
+  };
   bool ke_monotone = true, finite = true;
   std::string energy_failure;
   const double loop_start = MPI_Wtime();
   double timed_start = loop_start, warmup_s = 0.0;
-  for (int n = 1; n <= steps && !solver.failed(); ++n) {
+  for (int n = solver.steps() + 1; n <= steps && !solver.failed(); ++n) {
     if (s.bench && n == s.warmup_steps + 1) {  // the figure of merit counts the timed steps only
       warmup_s = MPI_Wtime() - loop_start;
       timer.reset();
@@ -370,6 +410,11 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& setting
                          " times its initial value (checks.energy_growth = " + std::to_string(s.energy_growth) + ")";
     }
     if (!energy_failure.empty()) break;
+    if (s.checkpoint_every > 0 && !solver.failed() && energy_failure.empty() && (n % s.checkpoint_every == 0 || n == steps)) {
+      auto t = timer.time("checkpoint");
+      checkpoint("checkpoint.h5", 0);
+      solver.requestRebuild();  // a run restarted from here starts with a rebuild: so does this one
+    }
     if (output && (n % s.output_every == 0 || n == steps)) {
       auto t = timer.time("output");
       output->write(solver.particles(), n, solver.time());
@@ -381,6 +426,10 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& setting
     }
   }
   const double loop_s = MPI_Wtime() - loop_start, timed_s = MPI_Wtime() - timed_start;
+  if ((solver.failed() || !energy_failure.empty()) && !options.output_dir.empty()) {  // the last good state, for a look or a restart
+    solver.restoreStepStart();
+    checkpoint("last_good.h5", solver.failed() ? 0 : 1);
+  }
   const FlowErrors err = flowErrors(comm, solver.particles(), flow, solver.time());
   long long n_local = solver.particles().n_owned, n_total = 0;
   MPI_Allreduce(&n_local, &n_total, 1, MPI_LONG_LONG, MPI_SUM, comm);
@@ -498,6 +547,7 @@ public:
     p.sublist("partition").set("imbalance", 1.2, "repartition with Zoltan2 when max/mean particles per rank exceeds this");
     p.sublist("progress").set("every", 10, "a progress line on stderr every this many steps (0: none)");
     p.sublist("output").set("every", 0, "HDF5 + XDMF particle output every this many steps (0: none; needs --output)");
+    p.sublist("checkpoint").set("every", 0, "a restartable checkpoint DIR/checkpoint.h5 every this many steps (0: none; needs --output)");
     p.sublist("checks").set("energy_growth", 2.0, "stop when the kinetic energy exceeds this times its initial value");
     p.sublist("checks").set("neighbor_factor", 4.0, "stop when a particle has this many times the neighbours of a uniform lattice");
     if (name_ == "bench_3d") {

@@ -14,6 +14,7 @@ namespace Isph {
 struct RunOptions {
   std::string output_dir;  ///< empty: no files written
   std::string deck_path;
+  std::string restart;     ///< checkpoint to resume from (empty: start from the initial state)
 };
 
 class Scene {

@@ -9,7 +9,7 @@
 
 namespace {
 
-const char* usage = "usage: isph DECK.yaml [--set key=value ...] [--output DIR]\n       isph --help\n";
+const char* usage = "usage: isph DECK.yaml [--set key=value ...] [--output DIR] [--restart CHECKPOINT.h5]\n       isph --help\n";
 
 void printHelp() {
   std::printf("%s\nScenes (the deck's `scene` key) and their keys; --set takes the same keys, sublists joined by '.':\n", usage);
@@ -24,9 +24,9 @@ int run(int argc, char** argv, int rank) {
   std::vector<std::string> sets;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
-    if (arg == "--set" || arg == "--output") {
+    if (arg == "--set" || arg == "--output" || arg == "--restart") {
       if (a + 1 >= argc) throw Isph::DeckError(arg + " needs a value");
-      (arg == "--set" ? sets.emplace_back() : options.output_dir) = argv[++a];
+      (arg == "--set" ? sets.emplace_back() : arg == "--output" ? options.output_dir : options.restart) = argv[++a];
     } else if (arg.rfind("--set=", 0) == 0) {
       sets.push_back(arg.substr(6));
     } else if (arg.rfind("--", 0) == 0) {

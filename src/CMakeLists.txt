@@ -14,6 +14,7 @@ add_library(isph_core
   ${build_info}
   Deck.cpp
   ExchangePlan.cpp
+  Checkpoint.cpp
   LinearSystems.cpp
   ParticleOutput.cpp
   Partitioner.cpp)

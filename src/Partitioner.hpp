@@ -7,6 +7,7 @@
 #include "Particles.hpp"
 #include <mpi.h>
 #include <string>
+#include <vector>
 
 namespace Isph {
 
@@ -23,6 +24,18 @@ public:
   /// The rank whose box holds each owned particle (nearest box if none does). Needs partition().
   Kokkos::View<int*, MemSpace> assign(const Particles<Dim>& P) const;
   bool hasBoxes() const { return boxes_.extent(0) > 0; }
+  /// The boxes as ranks x 2 x Dim numbers (for checkpoints), and back.
+  std::vector<double> boxes() const {
+    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), boxes_);
+    return std::vector<double>(h.data(), h.data() + h.size());
+  }
+  void setBoxes(const std::vector<double>& b) {
+    decltype(boxes_) v("Isph::Partition::boxes", b.size() / (2 * Dim));
+    auto h = Kokkos::create_mirror_view(v);
+    std::copy(b.begin(), b.end(), h.data());
+    Kokkos::deep_copy(v, h);
+    boxes_ = v;
+  }
 
 private:
   MPI_Comm comm_;

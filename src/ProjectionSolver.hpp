@@ -53,6 +53,13 @@ struct IterationCount {
   double mean() const { return count ? static_cast<double>(sum) / count : 0.0; }
 };
 
+/// Where a restarted run resumes (from a checkpoint).
+struct RestartPoint {
+  int step = 0;
+  double time = 0.0;
+  std::vector<double> boxes;  ///< the partition to keep (same rank count); empty: repartition
+};
+
 inline std::vector<std::string> projectionPhases() {
   return {"repartition", "migrate", "neighbors", "halo", "correction", "helmholtz", "poisson", "projection", "advection", "diagnostics", "output"};
 }
@@ -60,12 +67,14 @@ inline std::vector<std::string> projectionPhases() {
 template <int Dim, class Kernel> class ProjectionSolver {
 public:
   ProjectionSolver(MPI_Comm comm, const Box<Dim>& box, const Kernel& w, const ProjectionSettings& s, const Teuchos::ParameterList& helmholtz,
-                   const Teuchos::ParameterList& poisson, Particles<Dim> particles, PhaseTimer& timer)
+                   const Teuchos::ParameterList& poisson, Particles<Dim> particles, PhaseTimer& timer, const RestartPoint& restart = {})
       : comm_(comm), box_(box), s_(s), P_(std::move(particles)), disc_(comm, box, w, s.skin), sys_(comm, helmholtz, poisson),
-        partitioner_(comm), timer_(timer) {
+        partitioner_(comm), timer_(timer), time_(restart.time), steps_(restart.step) {
     MPI_Comm_rank(comm, &rank_);
     MPI_Comm_size(comm, &ranks_);
-    if (ranks_ > 1) {  // one rank has nothing to balance
+    if (!restart.boxes.empty()) {  // resume on the partition the checkpoint was written with
+      partitioner_.setBoxes(restart.boxes);
+    } else if (ranks_ > 1) {  // one rank has nothing to balance
       auto t = timer_.time("repartition");
       migrate(comm_, P_, Kokkos::View<const int*, MemSpace>(partitioner_.partition(P_)));
     }
@@ -122,6 +131,25 @@ public:
   }
 
   Particles<Dim>& particles() { return P_; }
+  /// The next step starts with a neighbour rebuild (after a checkpoint, so that a run restarted
+  /// from it does exactly what this one does).
+  void requestRebuild() { force_rebuild_ = true; }
+  std::vector<double> partitionBoxes() const { return partitioner_.hasBoxes() ? partitioner_.boxes() : std::vector<double>(); }
+  /// Puts back the state the current step started from (after a failed step), owned particles.
+  void restoreStepStart() {
+    if (!step_started_) return;
+    const auto x = P_.x, u = P_.u;
+    const auto p = P_.p, p_old = p_old_;
+    const auto x_old = x_old_;
+    const auto un = un_;
+    Kokkos::parallel_for("Isph::Projection::restore", Policy(0, P_.n_owned), KOKKOS_LAMBDA(int i) {
+      for (int d = 0; d < Dim; ++d) {
+        x(i, d) = x_old(i, d);
+        u(i, d) = un(i, d);
+      }
+      p(i) = p_old(i);
+    });
+  }
   const Discretization<Dim, Kernel>& discretization() const { return disc_; }
   double time() const { return time_; }
   int steps() const { return steps_; }
@@ -165,18 +193,22 @@ private:
   using Policy = Kokkos::RangePolicy<ExecSpace>;
 
   /// The list must hold every pair within the support at the step's midpoint positions.
-  bool rebuildDue() const { return steps_ == 0 || s_.rebuild_every_step || 2.0 * (max_displacement_ + 0.5 * s_.dt * max_speed_) >= skin_; }
+  bool rebuildDue() const { return force_rebuild_ || s_.rebuild_every_step || 2.0 * (max_displacement_ + 0.5 * s_.dt * max_speed_) >= skin_; }
 
   void moveToMidpoint() {
     const double half_dt = 0.5 * s_.dt;
     const auto x = P_.x, u = P_.u;
-    const auto x_old = x_old_;
+    const auto x_old = x_old_, un = un_;
+    const auto p = P_.p, p_old = p_old_;
     Kokkos::parallel_for("Isph::Projection::midpoint", Policy(0, P_.n_owned), KOKKOS_LAMBDA(int i) {
       for (int d = 0; d < Dim; ++d) {
         x_old(i, d) = x(i, d);
+        un(i, d) = u(i, d);
         x(i, d) += half_dt * u(i, d);
       }
+      p_old(i) = p(i);
     });
+    step_started_ = true;
   }
 
   void rebuild() {
@@ -193,7 +225,8 @@ private:
       }
     }
     auto t = timer_.time("neighbors");
-    if (steps_ == 0) max_speed_ = maxSpeed();
+    if (force_rebuild_) max_speed_ = maxSpeed();  // equals what the last step computed, if any
+    force_rebuild_ = false;
     // room for the half step to the midpoint, whatever the configured skin
     skin_ = std::max(s_.skin, 1.1 * s_.dt * max_speed_);
     for (int d = 0; d < Dim; ++d)  // periodic images need the box to hold two cutoffs
@@ -498,6 +531,7 @@ private:
       shift_ = PointView<Dim, MemSpace>("Isph::Projection::shift", n);
       x_ref_ = PointView<Dim, MemSpace>("Isph::Projection::xRef", n);
       x_old_ = PointView<Dim, MemSpace>("Isph::Projection::xOld", n);
+      p_old_ = ScalarView<MemSpace>("Isph::Projection::pOld", n);
       div_ = ScalarView<MemSpace>("Isph::Projection::div", n);
       grad_u_ = TensorView<Dim, MemSpace>("Isph::Projection::gradU", n);
     }
@@ -520,9 +554,10 @@ private:
   PhaseTimer& timer_;
   double time_ = 0.0, max_displacement_ = 0.0, divergence_ = 0.0, max_speed_ = 0.0, skin_ = 0.0;
   int steps_ = 0, rebuilds_ = 0, repartitions_ = 0, last_poisson_iterations_ = 0;
+  bool force_rebuild_ = true, step_started_ = false;
   IterationCount helmholtz_its_, poisson_its_;
   std::string failure_;
-  ScalarView<MemSpace> rows_, div_, dp_, comp_;
+  ScalarView<MemSpace> rows_, div_, dp_, comp_, p_old_;
   ColumnsView un_, rhs_, au_, ustar_cols_, coords_, b_, dp_cols_;
   PointView<Dim, MemSpace> grad_, shift_, x_ref_, x_old_, ustar_;
   TensorView<Dim, MemSpace> grad_u_;

@@ -30,3 +30,6 @@ set_tests_properties(driver.bad_input PROPERTIES LABELS "driver;input" ENVIRONME
 add_test(NAME driver.detection
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_detection.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes/taylor_green_2d.yaml)
 set_tests_properties(driver.detection PROPERTIES LABELS "driver;robustness" ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 600)
+add_test(NAME driver.restart
+         COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes/taylor_green_2d.yaml)
+set_tests_properties(driver.restart PROPERTIES LABELS "driver;robustness;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900)

@@ -5,6 +5,16 @@ import yaml
 
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 failures = []
+last_files = {}  # name -> checkpoint step (or None) of the files the last run() left in its output
+
+
+def _step(path):
+    try:
+        import h5py
+        with h5py.File(path, "r") as f:
+            return int(f.attrs["dimension_step_ranks"][1])
+    except Exception:
+        return None
 
 
 def run(isph, deck, sets, np=None, timeout=900):
@@ -14,6 +24,9 @@ def run(isph, deck, sets, np=None, timeout=900):
         for s in sets:
             cmd += ["--set", s]
         p = subprocess.run(cmd, capture_output=True, text=True, env=ENV, timeout=timeout)
+        last_files.clear()
+        for f in os.listdir(out):
+            last_files[f] = _step(os.path.join(out, f)) if f.endswith(".h5") else None
         path = os.path.join(out, "report.yaml")
         report = yaml.safe_load(open(path))["isph"] if os.path.exists(path) else None
         return p.returncode, report, p.stderr

@@ -3,6 +3,7 @@
 """Blow-up detection: each provoked failure stops the run with exit 1, a report that is not
 valid, and a message naming the step, the phase and the cause."""
 import sys
+import flowtest
 from flowtest import check, finish, run
 
 isph, deck = sys.argv[1], sys.argv[2]
@@ -20,4 +21,7 @@ for sets, message in cases:
     check(code == 1 and rep is not None and rep["valid"] is False and message in failure and failure.startswith("step "),
           f"{' '.join(sets)}: exit {code}, failure {failure!r}")
     check(message in err, f"{' '.join(sets)}: stderr says it")
+    failed_step = int(failure.split(",")[0].split()[1]) if failure.startswith("step ") else -1
+    good = flowtest.last_files.get("last_good.h5")
+    check(good == failed_step - 1, f"{' '.join(sets)}: last_good.h5 holds step {good} (the step before the failure, {failed_step - 1})")
 finish("detection")

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Checkpoint.hpp"
+#include <hdf5.h>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace Isph {
+
+namespace {
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw std::runtime_error("HDF5: " + what + " failed");
+}
+
+hid_t transfer() {
+  const hid_t xfer = H5Pcreate(H5P_DATASET_XFER);
+  H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
+  return xfer;
+}
+
+void writeRows(hid_t file, const char* name, hid_t type, const void* data, long long offset, long long n, long long total, int cols) {
+  const hsize_t g[2] = {static_cast<hsize_t>(total), static_cast<hsize_t>(cols)};
+  const hsize_t start[2] = {static_cast<hsize_t>(offset), 0}, count[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(cols)};
+  const hid_t fs = H5Screate_simple(2, g, nullptr);
+  const hid_t ds = H5Dcreate2(file, name, type, fs, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  check(H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, nullptr, count, nullptr), name);
+  const hid_t ms = H5Screate_simple(2, count, nullptr);
+  const hid_t x = transfer();
+  check(H5Dwrite(ds, type, ms, fs, x, data), std::string("write ") + name);
+  H5Pclose(x);
+  H5Sclose(ms);
+  H5Sclose(fs);
+  H5Dclose(ds);
+}
+
+void readRows(hid_t file, const char* name, hid_t type, void* data, long long offset, long long n, int cols) {
+  const hid_t ds = H5Dopen2(file, name, H5P_DEFAULT);
+  if (ds < 0) throw std::runtime_error(std::string("checkpoint has no dataset ") + name);
+  const hid_t fs = H5Dget_space(ds);
+  const hsize_t start[2] = {static_cast<hsize_t>(offset), 0}, count[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(cols)};
+  check(H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, nullptr, count, nullptr), name);
+  const hid_t ms = H5Screate_simple(2, count, nullptr);
+  const hid_t x = transfer();
+  check(H5Dread(ds, type, ms, fs, x, data), std::string("read ") + name);
+  H5Pclose(x);
+  H5Sclose(ms);
+  H5Sclose(fs);
+  H5Dclose(ds);
+}
+
+template <class T> void attribute(hid_t file, const char* name, hid_t type, const T* v, hsize_t n) {
+  const hid_t s = H5Screate_simple(1, &n, nullptr);
+  const hid_t a = H5Acreate2(file, name, type, s, H5P_DEFAULT, H5P_DEFAULT);
+  check(H5Awrite(a, type, v), name);
+  H5Aclose(a);
+  H5Sclose(s);
+}
+template <class T> std::vector<T> readAttribute(hid_t file, const char* name, hid_t type) {
+  const hid_t a = H5Aopen(file, name, H5P_DEFAULT);
+  if (a < 0) throw std::runtime_error(std::string("checkpoint has no attribute ") + name);
+  const hid_t s = H5Aget_space(a);
+  std::vector<T> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
+  if (!v.empty()) check(H5Aread(a, type, v.data()), name);
+  H5Sclose(s);
+  H5Aclose(a);
+  return v;
+}
+} // namespace
+
+void writeCheckpointFile(MPI_Comm comm, const std::string& path, const CheckpointHeader& h, const CheckpointData& d) {
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &ranks);
+  const int dim = h.dimension;
+  long long n = static_cast<long long>(d.gid.size()), offset = 0, total = 0;
+  MPI_Exscan(&n, &offset, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  if (rank == 0) offset = 0;
+  MPI_Allreduce(&n, &total, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  std::vector<long long> counts(ranks);
+  MPI_Allgather(&n, 1, MPI_LONG_LONG, counts.data(), 1, MPI_LONG_LONG, comm);
+  const std::string tmp = path + ".tmp";
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
+  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
+  if (file < 0) throw std::runtime_error("cannot create checkpoint '" + tmp + "'");
+  writeRows(file, "x", H5T_NATIVE_DOUBLE, d.x.data(), offset, n, total, dim);
+  writeRows(file, "u", H5T_NATIVE_DOUBLE, d.u.data(), offset, n, total, dim);
+  // a test can hold a write here to kill the job in the middle of it
+  if (const char* pause = std::getenv("ISPH_TEST_CHECKPOINT_PAUSE_S")) ::usleep(static_cast<useconds_t>(std::atof(pause) * 1e6));
+  writeRows(file, "p", H5T_NATIVE_DOUBLE, d.p.data(), offset, n, total, 1);
+  writeRows(file, "gid", H5T_NATIVE_LLONG, d.gid.data(), offset, n, total, 1);
+  writeRows(file, "kind", H5T_NATIVE_INT, d.kind.data(), offset, n, total, 1);
+  const int ints[3] = {h.dimension, h.step, ranks};
+  const double doubles[3] = {h.time, h.dt, h.kinetic_energy_initial};
+  attribute(file, "dimension_step_ranks", H5T_NATIVE_INT, ints, 3);
+  attribute(file, "time_dt_energy0", H5T_NATIVE_DOUBLE, doubles, 3);
+  attribute(file, "rank_counts", H5T_NATIVE_LLONG, counts.data(), counts.size());
+  if (!h.boxes.empty()) attribute(file, "partition_boxes", H5T_NATIVE_DOUBLE, h.boxes.data(), h.boxes.size());
+  check(H5Fclose(file), "close checkpoint");
+  MPI_Barrier(comm);  // every rank's part is on disk before the old checkpoint is replaced
+  if (rank == 0 && std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "'");
+  MPI_Barrier(comm);
+}
+
+CheckpointHeader readCheckpointFile(MPI_Comm comm, const std::string& path, CheckpointData& d) {
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &ranks);
+  if (::access(path.c_str(), R_OK) != 0) throw std::runtime_error("cannot read checkpoint '" + path + "'");
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
+  H5Pclose(fapl);
+  if (file < 0) throw std::runtime_error("'" + path + "' is not a readable HDF5 checkpoint");
+  CheckpointHeader h;
+  const auto ints = readAttribute<int>(file, "dimension_step_ranks", H5T_NATIVE_INT);
+  const auto doubles = readAttribute<double>(file, "time_dt_energy0", H5T_NATIVE_DOUBLE);
+  const auto counts = readAttribute<long long>(file, "rank_counts", H5T_NATIVE_LLONG);
+  h.dimension = ints.at(0);
+  h.step = ints.at(1);
+  h.ranks = ints.at(2);
+  h.time = doubles.at(0);
+  h.dt = doubles.at(1);
+  h.kinetic_energy_initial = doubles.at(2);
+  if (H5Aexists(file, "partition_boxes") > 0) h.boxes = readAttribute<double>(file, "partition_boxes", H5T_NATIVE_DOUBLE);
+  long long total = 0;
+  for (auto c : counts) total += c;
+  long long offset = 0, n = 0;
+  if (h.ranks == ranks) {  // each rank its own particles, in their order
+    for (int q = 0; q < rank; ++q) offset += counts[q];
+    n = counts[rank];
+  } else {
+    offset = total * rank / ranks;
+    n = total * (rank + 1) / ranks - offset;
+    h.boxes.clear();  // another rank count: the caller repartitions
+  }
+  const int dim = h.dimension;
+  d.x.resize(static_cast<std::size_t>(n) * dim);
+  d.u.resize(static_cast<std::size_t>(n) * dim);
+  d.p.resize(n);
+  d.gid.resize(n);
+  d.kind.resize(n);
+  readRows(file, "x", H5T_NATIVE_DOUBLE, d.x.data(), offset, n, dim);
+  readRows(file, "u", H5T_NATIVE_DOUBLE, d.u.data(), offset, n, dim);
+  readRows(file, "p", H5T_NATIVE_DOUBLE, d.p.data(), offset, n, 1);
+  readRows(file, "gid", H5T_NATIVE_LLONG, d.gid.data(), offset, n, 1);
+  readRows(file, "kind", H5T_NATIVE_INT, d.kind.data(), offset, n, 1);
+  H5Fclose(file);
+  return h;
+}
+
+} // namespace Isph
