@@ -6,6 +6,8 @@ option(ISPH_KERNELS_ONLY "Build only kernels/ and its tests, against a standalon
 option(ISPH_ENABLE_NATIVE "Compile with -march=native (not portable)" OFF)
 option(ISPH_ENABLE_TESTS "Build the test suite" ON)
 option(ISPH_ENABLE_PERF "Build the benchmarks in perf/" ON)
+option(ISPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ISPH_FUZZ_ONLY "Build only the deck fuzzer (clang, libFuzzer)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -22,6 +24,10 @@ if(ISPH_ENABLE_NATIVE)
   add_compile_options(-march=native)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(ISPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # --- Kokkos: the standalone one (kernels only) or Trilinos' own -----------------------------
 add_library(isph_kokkos INTERFACE)
@@ -49,6 +55,11 @@ else()
   set(ISPH_KOKKOS_SOURCE "Trilinos ${Trilinos_VERSION} (${Kokkos_DEVICES})")
 endif()
 message(STATUS "isph: Kokkos from ${ISPH_KOKKOS_SOURCE}")
+
+if(ISPH_FUZZ_ONLY)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_library(isph_kernels INTERFACE)
 target_include_directories(isph_kernels INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -45,7 +45,7 @@ using Detail::FlowSums;
 
 struct FlowSettings {
   int resolution, progress_every, output_every, checkpoint_every;
-  double perturbation, h_over_dx, skin, viscosity, density, amplitude, time_end, dt, cfl, theta, shifting, imbalance;
+  double perturbation, h_over_dx, skin, viscosity, density, amplitude, time_end, dt, cfl, theta, shifting, imbalance, length;
   std::string kernel, rebuild;
   // benchmark mode (scene bench_3d)
   bool bench = false, quick = false;
@@ -61,6 +61,8 @@ void require(bool ok, const std::string& message) {
 FlowSettings checkedSettings(const Teuchos::ParameterList& d) {
   FlowSettings s;
   s.resolution = d.get<int>("resolution");
+  s.length = d.sublist("domain").get<double>("length");
+  require(std::isfinite(s.length) && s.length > 0.0, "domain.length must be > 0");
   s.perturbation = d.get<double>("perturbation");
   s.kernel = d.sublist("kernel").get<std::string>("name");
   s.h_over_dx = d.sublist("kernel").get<double>("h_over_dx");
@@ -96,7 +98,8 @@ FlowSettings checkedSettings(const Teuchos::ParameterList& d) {
   require(s.time_end > 0.0, "time.end must be > 0");
   require(s.dt >= 0.0, "time.dt must be >= 0 (0: from time.cfl)");
   require(s.dt > 0.0 || s.cfl > 0.0, "time.cfl must be > 0 when time.dt is 0");
-  require(s.theta >= 0.5 && s.theta <= 1.0, "time.theta must be in [0.5, 1] (1/2: Crank-Nicolson, 1: backward Euler)");
+  require(s.theta == 0.0 || (s.theta >= 0.5 && s.theta <= 1.0),
+          "time.theta must be 0 (explicit viscous term) or in [0.5, 1] (1/2: Crank-Nicolson, 1: backward Euler)");
   require(s.shifting >= 0.0 && s.shifting <= 0.5, "shifting.coefficient must be in [0, 0.5]");
   require(s.imbalance >= 1.0, "partition.imbalance must be >= 1");
   require(s.progress_every >= 0 && s.output_every >= 0, "progress.every and output.every must be >= 0");
@@ -114,8 +117,8 @@ FlowSettings checkedSettings(const Teuchos::ParameterList& d) {
     require(s.warmup_steps >= 1 && s.timed_steps >= 1, "benchmark.warmup_steps and the timed steps must be at least 1");
     require(s.min_timed_s >= 0.0 && s.error_threshold > 0.0 && s.divergence_threshold > 0.0, "benchmark thresholds must be positive");
   }
-  const double cutoff = (2.0 * s.h_over_dx + s.skin) * 2.0 * M_PI / s.resolution;
-  require(2.0 * cutoff <= 2.0 * M_PI, "kernel support plus skin must not exceed half the periodic box: raise resolution");
+  const double cutoff = (2.0 * s.h_over_dx + s.skin) / s.resolution;  // in box lengths
+  require(2.0 * cutoff <= 1.0, "kernel support plus skin must not exceed half the periodic box: raise resolution");
   return s;
 }
 
@@ -142,8 +145,10 @@ Teuchos::ParameterList solverDefaults(const std::string& solver) {
 }
 
 template <class Flow> Flow makeFlow(const FlowSettings& s);
-template <> TaylorGreen makeFlow<TaylorGreen>(const FlowSettings& s) { return {s.amplitude, s.viscosity, s.density}; }
-template <> AbcFlow makeFlow<AbcFlow>(const FlowSettings& s) { return {s.amplitude, s.amplitude, s.amplitude, s.viscosity, s.density}; }
+template <> TaylorGreen makeFlow<TaylorGreen>(const FlowSettings& s) { return {s.amplitude, s.viscosity, s.density, 2.0 * M_PI / s.length}; }
+template <> AbcFlow makeFlow<AbcFlow>(const FlowSettings& s) {
+  return {s.amplitude, s.amplitude, s.amplitude, s.viscosity, s.density, 2.0 * M_PI / s.length};
+}
 
 template <int Dim, class Flow> FlowSums flowSums(const Particles<Dim>& P, const Flow& flow, double t) {
   FlowSums out;
@@ -193,7 +198,7 @@ template <int Dim, class Flow> FlowErrors flowErrors(MPI_Comm comm, const Partic
   MPI_Allreduce(MPI_IN_PLACE, &dp2, 1, MPI_DOUBLE, MPI_SUM, comm);
   MPI_Allreduce(MPI_IN_PLACE, &dumax, 1, MPI_DOUBLE, MPI_MAX, comm);
   const double rms = std::sqrt(s.du2 / s.count);
-  return {rms, std::sqrt(dumax), std::sqrt(dp2 / s.count), rms / std::sqrt(s.u2 / s.count), s.ke * std::pow(2.0 * M_PI, Dim) / s.count};
+  return {rms, std::sqrt(dumax), std::sqrt(dp2 / s.count), rms / std::sqrt(s.u2 / s.count), s.ke / s.count};
 }
 
 /// The benchmark section of the report (HPCG-like): FOM over the timed steps, phase shares,
@@ -301,7 +306,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& setting
   const Flow flow = makeFlow<Flow>(s);
   if (s.bench)  // a fixed problem per rank: the global lattice grows with the rank count
     s.resolution = std::max(16, static_cast<int>(std::lround(std::cbrt(static_cast<double>(s.particles_per_rank) * ranks))));
-  const double L = 2.0 * M_PI, dx = L / s.resolution;
+  const double L = s.length, dx = L / s.resolution;
   const auto box = Box<Dim>::periodicCube(0.0, L);
   const auto cells = uniformCounts<Dim>(s.resolution);
   const Kernel w(s.h_over_dx * dx);
@@ -401,7 +406,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& setting
       auto t = timer.time("diagnostics");
       const FlowSums f = flowSums(solver.particles(), flow, solver.time());
       finite = std::isfinite(f.ke) && std::isfinite(f.p);
-      const double ke = f.ke * std::pow(2.0 * M_PI, Dim) / f.count;
+      const double ke = f.ke / f.count;  // mean kinetic energy per unit mass
       ke_monotone = ke_monotone && ke <= ke_previous * (1.0 + 1e-12);
       ke_previous = ke;
       if (!finite) energy_failure = "step " + std::to_string(n) + ", phase diagnostics: non-finite kinetic energy or pressure";
@@ -452,7 +457,8 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& setting
   r["dt_over_explicit_viscous_limit"] = dt / dt_explicit;
   r["cfl"] = dt * flow.speed() / dx;
   r["time_end"] = solver.time();
-  r["reynolds"] = flow.speed() / s.viscosity;
+  r["reynolds"] = flow.speed() / (s.viscosity * flow.k);
+  r["domain_length"] = L;
   YamlNode& e = r["error"];
   e["velocity_rms"] = err.velocity_rms;
   e["velocity_max"] = err.velocity_max;
@@ -530,7 +536,8 @@ public:
   Teuchos::ParameterList validParameters() const override {
     Teuchos::ParameterList p("isph");
     p.set("scene", name_, "scene name");
-    p.set("resolution", resolution_, "particles per side of the box [0, 2 pi]^d");
+    p.set("resolution", resolution_, "particles per side of the box [0, domain.length]^d");
+    p.sublist("domain").set("length", 2.0 * M_PI, "side of the periodic box (length units of the deck); the flow has wavenumber 2 pi / length");
     p.set("perturbation", 0.0, "random perturbation of the initial lattice, in spacings (0 to 0.5)");
     p.sublist("kernel").set("name", std::string("wendland_c2"), "wendland_c2 or wendland_c4");
     p.sublist("kernel").set("h_over_dx", 1.5, "smoothing length h in spacings (support 2h)");
@@ -542,7 +549,7 @@ public:
     p.sublist("time").set("end", time_end_, "final time");
     p.sublist("time").set("dt", 0.0, "time step; 0: from time.cfl");
     p.sublist("time").set("cfl", 0.25, "dt = cfl dx / U when time.dt is 0");
-    p.sublist("time").set("theta", 0.5, "theta of the viscous term: 1/2 Crank-Nicolson, 1 backward Euler");
+    p.sublist("time").set("theta", 0.5, "theta of the viscous term: 1/2 Crank-Nicolson, 1 backward Euler, 0 explicit (for comparison)");
     p.sublist("shifting").set("coefficient", 0.0, "Xu et al. particle shifting coefficient C (0: off; 0.01 to 0.1 typical)");
     p.sublist("partition").set("imbalance", 1.2, "repartition with Zoltan2 when max/mean particles per rank exceeds this");
     p.sublist("progress").set("every", 10, "a progress line on stderr every this many steps (0: none)");

@@ -121,16 +121,20 @@ Teuchos::ParameterList readDeckFile(const std::string& path) {
   if (!in) throw DeckError("cannot read deck '" + path + "': " + std::strerror(errno));
   std::stringstream text;
   text << in.rdbuf();
-  if (text.str().find_first_not_of(" \t\r\n") == std::string::npos) throw DeckError("deck '" + path + "' is empty");
+  return parseDeckText(text.str(), path);
+}
+
+Teuchos::ParameterList parseDeckText(const std::string& text, const std::string& name) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw DeckError("deck '" + name + "' is empty");
   try {
-    auto list = Teuchos::getParametersFromYamlString(text.str());
+    auto list = Teuchos::getParametersFromYamlString(text);
     return *list;
   } catch (const std::exception& e) {
     std::string what = e.what();
     if (what.size() > 400) what = what.substr(0, 400) + "...";
     for (char& c : what)  // the parser echoes the input: keep the message printable
       if ((c < 32 && c != '\n' && c != '\t') || static_cast<unsigned char>(c) > 126) c = '?';
-    throw DeckError("deck '" + path + "' is not a valid YAML deck: " + what);
+    throw DeckError("deck '" + name + "' is not a valid YAML deck: " + what);
   }
 }
 
@@ -194,6 +198,7 @@ void applySetting(Teuchos::ParameterList& deck, const std::string& assignment, c
 
 std::string deckToYaml(const Teuchos::ParameterList& deck) {
   std::ostringstream s;
+  s << std::showpoint;  // else Teuchos warns on stdout that doubles could read back as integers
   Teuchos::writeParameterListToYamlOStream(deck, s);
   return s.str();
 }

@@ -17,6 +17,8 @@ public:
 
 /// Reads a deck file into a parameter list (DeckError if missing, unreadable or not YAML).
 Teuchos::ParameterList readDeckFile(const std::string& path);
+/// Parses deck text (`name` for messages); DeckError if it is empty or not YAML.
+Teuchos::ParameterList parseDeckText(const std::string& text, const std::string& name);
 
 /// Checks `user` against `valid` (unknown keys with the closest valid one suggested, types,
 /// sublists) and returns the valid list with the user's values in place of the defaults.

@@ -24,7 +24,7 @@ namespace Isph {
 
 struct ProjectionSettings {
   double dt = 0.0;
-  double theta = 0.5;            ///< 1/2 Crank-Nicolson, 1 backward Euler
+  double theta = 0.5;            ///< 1/2 Crank-Nicolson, 1 backward Euler, 0 explicit (no Helmholtz solve)
   double viscosity = 1.0;        ///< kinematic, nu
   double density = 1.0;          ///< rho
   double skin = 0.0;             ///< neighbour-search skin (length)
@@ -270,6 +270,20 @@ private:
       for (int d = 0; d < Dim; ++d) us(i, d) = un(i, d) = u(i, d);  // u^n is also the initial guess
     });
     // (I + (1 - theta) c L) u = u + ((1 - theta) / theta) (u - A_H u), with A_H = I - theta c L
+    if (theta == 0.0) {  // explicit viscous term, for comparison: u* = u^n + dt nu L u^n - dt/rho grad p^n
+      disc_.halo().update(P_.u);
+      const auto comp = comp_;
+      const double c = dt * s_.viscosity;
+      for (int k = 0; k < Dim; ++k) {
+        Kokkos::parallel_for("Isph::Projection::component", Policy(0, P_.size()), KOKKOS_LAMBDA(int i) { comp(i) = u(i, k); });
+        disc_.laplacian(P_, comp_, div_);
+        const auto lap = div_;
+        Kokkos::parallel_for("Isph::Projection::explicitViscous", Policy(0, n), KOKKOS_LAMBDA(int i) {
+          us(i, k) = un(i, k) + c * lap(i) - dt_rho * grad(i, k);
+        });
+      }
+      return;
+    }
     const double r = (1.0 - theta) / theta;
     if (r > 0.0) sys_.applyHelmholtz(un_, au_);
     Kokkos::parallel_for("Isph::Projection::helmholtzRhs", Policy(0, n), KOKKOS_LAMBDA(int i) {

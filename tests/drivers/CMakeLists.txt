@@ -26,10 +26,13 @@ add_test(NAME driver.bench_quick
 set_tests_properties(driver.bench_quick PROPERTIES LABELS "driver;mpi;bench" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 600)
 add_test(NAME driver.bad_input
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes)
-set_tests_properties(driver.bad_input PROPERTIES LABELS "driver;input" ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 600)
+set_tests_properties(driver.bad_input PROPERTIES LABELS "driver;input;robustness" ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 600)
 add_test(NAME driver.detection
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_detection.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes/taylor_green_2d.yaml)
 set_tests_properties(driver.detection PROPERTIES LABELS "driver;robustness" ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 600)
 add_test(NAME driver.restart
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes/taylor_green_2d.yaml)
 set_tests_properties(driver.restart PROPERTIES LABELS "driver;robustness;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900)
+add_test(NAME driver.extreme
+         COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_extreme.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes/taylor_green_2d.yaml)
+set_tests_properties(driver.extreme PROPERTIES LABELS "driver;robustness;solver" ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900)
