@@ -15,6 +15,7 @@ add_library(isph_core
   Deck.cpp
   ExchangePlan.cpp
   Checkpoint.cpp
+  Hdf5Rows.cpp
   LinearSystems.cpp
   ParticleOutput.cpp
   Partitioner.cpp)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Checkpoint.hpp"
-#include <hdf5.h>
+#include "Hdf5Rows.hpp"
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -9,45 +9,9 @@
 namespace Isph {
 
 namespace {
-void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("HDF5: " + what + " failed");
-}
-
-hid_t transfer() {
-  const hid_t xfer = H5Pcreate(H5P_DATASET_XFER);
-  H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
-  return xfer;
-}
-
-void writeRows(hid_t file, const char* name, hid_t type, const void* data, long long offset, long long n, long long total, int cols) {
-  const hsize_t g[2] = {static_cast<hsize_t>(total), static_cast<hsize_t>(cols)};
-  const hsize_t start[2] = {static_cast<hsize_t>(offset), 0}, count[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(cols)};
-  const hid_t fs = H5Screate_simple(2, g, nullptr);
-  const hid_t ds = H5Dcreate2(file, name, type, fs, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  check(H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, nullptr, count, nullptr), name);
-  const hid_t ms = H5Screate_simple(2, count, nullptr);
-  const hid_t x = transfer();
-  check(H5Dwrite(ds, type, ms, fs, x, data), std::string("write ") + name);
-  H5Pclose(x);
-  H5Sclose(ms);
-  H5Sclose(fs);
-  H5Dclose(ds);
-}
-
-void readRows(hid_t file, const char* name, hid_t type, void* data, long long offset, long long n, int cols) {
-  const hid_t ds = H5Dopen2(file, name, H5P_DEFAULT);
-  if (ds < 0) throw std::runtime_error(std::string("checkpoint has no dataset ") + name);
-  const hid_t fs = H5Dget_space(ds);
-  const hsize_t start[2] = {static_cast<hsize_t>(offset), 0}, count[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(cols)};
-  check(H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, nullptr, count, nullptr), name);
-  const hid_t ms = H5Screate_simple(2, count, nullptr);
-  const hid_t x = transfer();
-  check(H5Dread(ds, type, ms, fs, x, data), std::string("read ") + name);
-  H5Pclose(x);
-  H5Sclose(ms);
-  H5Sclose(fs);
-  H5Dclose(ds);
-}
+using Hdf5::check;
+using Hdf5::readRows;
+using Hdf5::writeRows;
 
 template <class T> void attribute(hid_t file, const char* name, hid_t type, const T* v, hsize_t n) {
   const hid_t s = H5Screate_simple(1, &n, nullptr);
@@ -80,11 +44,7 @@ void writeCheckpointFile(MPI_Comm comm, const std::string& path, const Checkpoin
   std::vector<long long> counts(ranks);
   MPI_Allgather(&n, 1, MPI_LONG_LONG, counts.data(), 1, MPI_LONG_LONG, comm);
   const std::string tmp = path + ".tmp";
-  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
-  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  H5Pclose(fapl);
-  if (file < 0) throw std::runtime_error("cannot create checkpoint '" + tmp + "'");
+  const hid_t file = Hdf5::createCollective(comm, tmp);
   writeRows(file, "x", H5T_NATIVE_DOUBLE, d.x.data(), offset, n, total, dim);
   writeRows(file, "u", H5T_NATIVE_DOUBLE, d.u.data(), offset, n, total, dim);
   // a test can hold a write here to kill the job in the middle of it
@@ -109,11 +69,7 @@ CheckpointHeader readCheckpointFile(MPI_Comm comm, const std::string& path, Chec
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &ranks);
   if (::access(path.c_str(), R_OK) != 0) throw std::runtime_error("cannot read checkpoint '" + path + "'");
-  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
-  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
-  H5Pclose(fapl);
-  if (file < 0) throw std::runtime_error("'" + path + "' is not a readable HDF5 checkpoint");
+  const hid_t file = Hdf5::openCollective(comm, path);
   CheckpointHeader h;
   const auto ints = readAttribute<int>(file, "dimension_step_ranks", H5T_NATIVE_INT);
   const auto doubles = readAttribute<double>(file, "time_dt_energy0", H5T_NATIVE_DOUBLE);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ParticleOutput.hpp"
-#include <hdf5.h>
+#include "Hdf5Rows.hpp"
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -10,30 +10,7 @@
 
 namespace Isph {
 
-namespace {
-void check(herr_t status, const char* what) {
-  if (status < 0) throw std::runtime_error(std::string("HDF5: ") + what + " failed");
-}
-
-/// One collective write of this rank's rows [offset, offset + n) of a global [total, cols] dataset.
-void writeDataset(hid_t file, const char* name, hid_t type, const void* data, long long offset, long long n, long long total, int cols) {
-  const hsize_t gdims[2] = {static_cast<hsize_t>(total), static_cast<hsize_t>(cols)};
-  const hsize_t start[2] = {static_cast<hsize_t>(offset), 0}, count[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(cols)};
-  const int rank = cols > 1 ? 2 : 1;
-  const hid_t fspace = H5Screate_simple(rank, gdims, nullptr);
-  const hid_t dset = H5Dcreate2(file, name, type, fspace, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (dset < 0) throw std::runtime_error(std::string("HDF5: cannot create dataset ") + name);
-  check(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr), "select");
-  const hid_t mspace = H5Screate_simple(rank, count, nullptr);
-  const hid_t xfer = H5Pcreate(H5P_DATASET_XFER);
-  H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
-  check(H5Dwrite(dset, type, mspace, fspace, xfer, data), name);
-  H5Pclose(xfer);
-  H5Sclose(mspace);
-  H5Sclose(fspace);
-  H5Dclose(dset);
-}
-} // namespace
+using Hdf5::check;
 
 void makeOutputDirectory(MPI_Comm comm, const std::string& dir) {
   int rank = 0, ok = 1;
@@ -50,17 +27,13 @@ long long writeParticleFile(MPI_Comm comm, const std::string& path, const Output
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   if (rank == 0) offset = 0;  // MPI_Exscan leaves rank 0's result undefined
-  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
   const std::string tmp = path + ".tmp";  // complete files only: written aside, then renamed
-  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  H5Pclose(fapl);
-  if (file < 0) throw std::runtime_error("HDF5: cannot create '" + tmp + "'");
-  writeDataset(file, "positions", H5T_NATIVE_DOUBLE, f.x.data(), offset, n, total, 3);
-  writeDataset(file, "velocity", H5T_NATIVE_DOUBLE, f.u.data(), offset, n, total, 3);
-  writeDataset(file, "pressure", H5T_NATIVE_DOUBLE, f.p.data(), offset, n, total, 1);
-  writeDataset(file, "gid", H5T_NATIVE_LLONG, f.gid.data(), offset, n, total, 1);
-  writeDataset(file, "rank", H5T_NATIVE_INT, f.rank.data(), offset, n, total, 1);
+  const hid_t file = Hdf5::createCollective(comm, tmp);
+  Hdf5::writeRows(file, "positions", H5T_NATIVE_DOUBLE, f.x.data(), offset, n, total, 3);
+  Hdf5::writeRows(file, "velocity", H5T_NATIVE_DOUBLE, f.u.data(), offset, n, total, 3);
+  Hdf5::writeRows(file, "pressure", H5T_NATIVE_DOUBLE, f.p.data(), offset, n, total, 1);
+  Hdf5::writeRows(file, "gid", H5T_NATIVE_LLONG, f.gid.data(), offset, n, total, 1);
+  Hdf5::writeRows(file, "rank", H5T_NATIVE_INT, f.rank.data(), offset, n, total, 1);
   const hid_t aspace = H5Screate(H5S_SCALAR);
   const hid_t attr = H5Acreate2(file, "Time", H5T_NATIVE_DOUBLE, aspace, H5P_DEFAULT, H5P_DEFAULT);
   check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &time), "time attribute");
