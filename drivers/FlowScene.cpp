@@ -60,7 +60,7 @@ void require(bool ok, const std::string& message) {
 
 FlowSettings checkedSettings(const Teuchos::ParameterList& d) {
   FlowSettings s;
-  s.resolution = d.get<int>("resolution");
+  s.resolution = d.isParameter("resolution") ? d.get<int>("resolution") : 16;  // bench_3d: from benchmark.particles_per_rank
   s.length = d.sublist("domain").get<double>("length");
   require(std::isfinite(s.length) && s.length > 0.0, "domain.length must be > 0");
   s.perturbation = d.get<double>("perturbation");
@@ -558,6 +558,7 @@ public:
     p.sublist("checks").set("energy_growth", 2.0, "stop when the kinetic energy exceeds this times its initial value");
     p.sublist("checks").set("neighbor_factor", 4.0, "stop when a particle has this many times the neighbours of a uniform lattice");
     if (name_ == "bench_3d") {
+      p.remove("resolution");  // the problem size is benchmark.particles_per_rank
       Teuchos::ParameterList& b = p.sublist("benchmark");
       b.set("particles_per_rank", 30000, "problem size per rank: the global lattice is round(cbrt(ranks x this)) per side");
       b.set("warmup_steps", 3, "untimed steps before the timed ones");

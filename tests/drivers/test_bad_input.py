@@ -72,6 +72,7 @@ cases = [
     ([tg, "--set", "flow.amplitude=1e999"], "--set flow.amplitude expects a number"),
     ([bench, "--set", "benchmark.particles_per_rank=10"], "benchmark.particles_per_rank must be at least 1000"),
     ([bench, "--set", "benchmark.quick=yes"], "--set benchmark.quick expects true or false"),
+    ([bench, "--set", "resolution=64"], "--set: unknown key 'resolution'"),
     # the command line
     ([tg, "--set", "resolution"], "--set expects key=value"),
     ([tg, "--set"], "--set needs a value"),
