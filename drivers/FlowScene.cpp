@@ -246,12 +246,25 @@ bool benchmarkSection(MPI_Comm comm, YamlNode& r, const FlowSettings& s, Solver&
   const double spmv = pairs * (8.0 + 4.0) + n * (8.0 + 8.0 + 8.0);               // values, columns; row map, x, y
   const auto& hi = solver.helmholtzIterations();
   const auto& pi = solver.poissonIterations();
-  const double per_step_helmholtz = hi.mean() * dim * (spmv + 60.0 * 8.0 * n);   // per column: SpMV + ~30-vector ICGS
-  const double per_step_poisson = pi.mean() * (spmv + 60.0 * 8.0 * n);
+  // one V-cycle: symmetric Gauss-Seidel before and after (4 passes over A) and the residual
+  // (1 SpMV) on every level but the coarsest (a direct solve); transfers are not counted
+  auto vcycle = [](const std::vector<std::pair<double, double>>& lv) {
+    double b = 0.0;
+    for (std::size_t l = 0; l + 1 < lv.size(); ++l) b += 5.0 * (12.0 * lv[l].second + 24.0 * lv[l].first);
+    return b;
+  };
+  const auto h_levels = solver.helmholtzLevels(), p_levels = solver.poissonLevels();
+  const double per_step_helmholtz = hi.mean() * dim * (spmv + 60.0 * 8.0 * n + vcycle(h_levels));  // per column
+  const double per_step_poisson = pi.mean() * (spmv + 60.0 * 8.0 * n + vcycle(p_levels));
+  for (std::size_t l = 0; l < p_levels.size(); ++l) {
+    YamlNode& lv = b["solver"]["poisson_levels"][std::to_string(l)];
+    lv["rows"] = p_levels[l].first;
+    lv["nonzeros"] = p_levels[l].second;
+  }
   struct Model { const char* phase; double bytes_per_step; const char* note; };
   const Model model[] = {{"correction", 6.0 * pair_pass + n * 8.0 * 21.0, "V, G, two L passes, Laplacian rows (two passes): 6 pair sweeps"},
-                         {"helmholtz", per_step_helmholtz, "SpMV + Krylov orthogonalisation per iteration; the V-cycle is not counted (lower bound)"},
-                         {"poisson", per_step_poisson, "SpMV + Krylov orthogonalisation per iteration; the V-cycle is not counted (lower bound)"}};
+                         {"helmholtz", per_step_helmholtz, "per iteration: SpMV, Krylov orthogonalisation, V-cycle (levels' nonzeros)"},
+                         {"poisson", per_step_poisson, "per iteration: SpMV, Krylov orthogonalisation, V-cycle (levels' nonzeros)"}};
   b["bandwidth"]["stream_triad_bytes_per_s"] = stream;
   for (const auto& m : model) {
     std::size_t k = 0;

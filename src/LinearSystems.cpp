@@ -5,6 +5,9 @@
 #include <BelosSolverFactory_Tpetra.hpp>
 #include <BelosTpetraAdapter.hpp>
 #include <MueLu_CreateTpetraPreconditioner.hpp>
+#include <MueLu_Hierarchy.hpp>
+#include <MueLu_Level.hpp>
+#include <MueLu_TpetraOperator.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Import.hpp>
@@ -231,11 +234,22 @@ SolveStats LinearSystems::solvePoisson(const ColumnsView& b, const ColumnsView& 
   return impl_->poisson.solve(b, x, impl_->coordinates);
 }
 
-std::string LinearSystems::poissonHierarchySummary() const {
-  std::ostringstream s;
-  const auto& A = impl_->poisson.A;
-  if (!A.is_null()) s << "rows " << A->getGlobalNumRows() << ", nonzeros " << A->getGlobalNumEntries();
-  return s.str();
+namespace {
+std::vector<std::pair<double, double>> levels(const Teuchos::RCP<prec_t>& M) {
+  std::vector<std::pair<double, double>> out;
+  if (M.is_null()) return out;
+  const auto H = M->GetHierarchy();
+  for (int l = 0; l < H->GetNumLevels(); ++l) {
+    const auto level = H->GetLevel(l);
+    if (!level->IsAvailable("A")) continue;
+    const auto A = level->Get<Teuchos::RCP<Xpetra::Matrix<SC, LO, GO, NO>>>("A");
+    out.emplace_back(static_cast<double>(A->getGlobalNumRows()), static_cast<double>(A->getGlobalNumEntries()));
+  }
+  return out;
 }
+} // namespace
+
+std::vector<std::pair<double, double>> LinearSystems::helmholtzLevels() const { return levels(impl_->helmholtz.M); }
+std::vector<std::pair<double, double>> LinearSystems::poissonLevels() const { return levels(impl_->poisson.M); }
 
 } // namespace Isph

@@ -9,6 +9,8 @@
 #include <memory>
 #include <mpi.h>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace Isph {
 
@@ -57,8 +59,10 @@ public:
   SolveStats solvePoisson(const ColumnsView& b, const ColumnsView& x);
 
   const NullSpaceTreatment& nullSpace() const { return null_space_; }
-  /// Levels and nonzeros of the last Poisson preconditioner (for reports).
-  std::string poissonHierarchySummary() const;
+  /// Rows and nonzeros of every level of the current multigrid hierarchies (empty before the
+  /// first solve), for the bandwidth model. Collective.
+  std::vector<std::pair<double, double>> helmholtzLevels() const;
+  std::vector<std::pair<double, double>> poissonLevels() const;
 
 private:
   struct Impl;

@@ -178,6 +178,9 @@ public:
     MPI_Allreduce(MPI_IN_PLACE, d, 2, MPI_DOUBLE, MPI_MAX, comm_);
     return {d[1] > 0.0 ? d[0] / d[1] : d[0], st.iterations == last_poisson_iterations_};
   }
+  /// Rows and nonzeros per multigrid level (finest first) of the current hierarchies.
+  std::vector<std::pair<double, double>> helmholtzLevels() const { return sys_.helmholtzLevels(); }
+  std::vector<std::pair<double, double>> poissonLevels() const { return sys_.poissonLevels(); }
   /// Neighbour pairs of the owned rows, summed over ranks (for the bandwidth model).
   long long globalPairs() const {
     long long p = static_cast<long long>(disc_.neighbors().numPairs());
