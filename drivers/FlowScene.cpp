@@ -2,6 +2,7 @@
 // Scenes taylor_green_2d and abc_3d: periodic flows with exact solutions, run with the implicit
 // projection solver; every run reports its error against the exact solution and its cost.
 #include "Scene.hpp"
+#include <kernels/FieldSums.hpp>
 #include <kernels/WendlandC2.hpp>
 #include <kernels/WendlandC4.hpp>
 #include <src/AnalyticFlows.hpp>
@@ -21,21 +22,11 @@
 #include <unistd.h>
 
 namespace Isph::Detail {
-struct FlowSums {  // error sums over owned particles
+struct FlowFields {  // error sums over owned particles
   double du2 = 0, u2 = 0, dp2 = 0, p = 0, pe = 0, count = 0, ke = 0;
-  KOKKOS_INLINE_FUNCTION FlowSums& operator+=(const FlowSums& o) {
-    du2 += o.du2, u2 += o.u2, dp2 += o.dp2, p += o.p, pe += o.pe, count += o.count, ke += o.ke;
-    return *this;
-  }
-  KOKKOS_INLINE_FUNCTION void operator+=(const volatile FlowSums& o) volatile {
-    du2 += o.du2, u2 += o.u2, dp2 += o.dp2, p += o.p, pe += o.pe, count += o.count, ke += o.ke;
-  }
 };
+using FlowSums = FieldSums<FlowFields>;
 } // namespace Isph::Detail
-
-template <> struct Kokkos::reduction_identity<Isph::Detail::FlowSums> {
-  KOKKOS_FORCEINLINE_FUNCTION static Isph::Detail::FlowSums sum() { return {}; }
-};
 
 namespace Isph {
 
@@ -168,7 +159,7 @@ template <int Dim, class Flow> FlowSums flowSums(const Particles<Dim>& P, const 
     a.pe += pe;
     a.count += 1.0;
   }, Kokkos::Sum<FlowSums>(out));
-  MPI_Allreduce(MPI_IN_PLACE, &out, 7, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &out, FlowSums::n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   return out;
 }
 

@@ -3,6 +3,7 @@
 // with its halo, neighbour lists, correction tensors and operators; reports the operators'
 // errors on a manufactured field against their cost.
 #include "Scene.hpp"
+#include <kernels/FieldSums.hpp>
 #include <kernels/StandardLaplacian.hpp>
 #include <kernels/WendlandC2.hpp>
 #include <kernels/WendlandC4.hpp>
@@ -20,21 +21,11 @@
 #include <sys/stat.h>
 
 namespace Isph::Detail {
-struct Sums {  // squared errors and norms, summed over particles and ranks
+struct ErrorFields {  // squared errors and norms, summed over particles and ranks
   double grad_e = 0, grad_n = 0, lap_e = 0, lap_n = 0, std_e = 0, div_e = 0;
-  KOKKOS_INLINE_FUNCTION Sums& operator+=(const Sums& o) {
-    grad_e += o.grad_e, grad_n += o.grad_n, lap_e += o.lap_e, lap_n += o.lap_n, std_e += o.std_e, div_e += o.div_e;
-    return *this;
-  }
-  KOKKOS_INLINE_FUNCTION void operator+=(const volatile Sums& o) volatile {
-    grad_e += o.grad_e, grad_n += o.grad_n, lap_e += o.lap_e, lap_n += o.lap_n, std_e += o.std_e, div_e += o.div_e;
-  }
 };
+using Sums = FieldSums<ErrorFields>;
 } // namespace Isph::Detail
-
-template <> struct Kokkos::reduction_identity<Isph::Detail::Sums> {
-  KOKKOS_FORCEINLINE_FUNCTION static Isph::Detail::Sums sum() { return {}; }
-};
 
 namespace Isph {
 
@@ -150,7 +141,7 @@ template <int Dim, class Kernel> int runScene(MPI_Comm comm, const Settings& s, 
     }, Kokkos::Sum<Sums>(local));
   }
   Sums all{};
-  MPI_Allreduce(&local, &all, 6, MPI_DOUBLE, MPI_SUM, comm);
+  MPI_Allreduce(&local, &all, Sums::n, MPI_DOUBLE, MPI_SUM, comm);
   long long counts[3] = {P.n_owned, P.n_ghost, static_cast<long long>(disc.neighbors().numPairs())}, totals[3];
   MPI_Allreduce(counts, totals, 3, MPI_LONG_LONG, MPI_SUM, comm);
   const auto phases = timer.reduce(comm);
