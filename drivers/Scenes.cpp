@@ -7,6 +7,12 @@ std::unique_ptr<Scene> makeOperatorsScene();
 std::unique_ptr<Scene> makeTaylorGreenScene();
 std::unique_ptr<Scene> makeAbcScene();
 std::unique_ptr<Scene> makeBenchScene();
+std::unique_ptr<Scene> makePoiseuilleScene();
+std::unique_ptr<Scene> makeCouetteScene();
+std::unique_ptr<Scene> makeSlipChannelScene();
+std::unique_ptr<Scene> makeCavityScene();
+std::unique_ptr<Scene> makeCylinderArrayScene();
+std::unique_ptr<Scene> makeDuctScene();
 
 const std::map<std::string, SceneFactory>& sceneRegistry() {
   static const std::map<std::string, SceneFactory> registry{
@@ -14,6 +20,12 @@ const std::map<std::string, SceneFactory>& sceneRegistry() {
       {"taylor_green_2d", makeTaylorGreenScene},
       {"abc_3d", makeAbcScene},
       {"bench_3d", makeBenchScene},
+      {"poiseuille_2d", makePoiseuilleScene},
+      {"couette_2d", makeCouetteScene},
+      {"slip_channel_2d", makeSlipChannelScene},
+      {"cavity_2d", makeCavityScene},
+      {"cylinder_array_2d", makeCylinderArrayScene},
+      {"duct_3d", makeDuctScene},
   };
   return registry;
 }

@@ -52,6 +52,12 @@ void writeCheckpointFile(MPI_Comm comm, const std::string& path, const Checkpoin
   writeRows(file, "p", H5T_NATIVE_DOUBLE, d.p.data(), offset, n, total, 1);
   writeRows(file, "gid", H5T_NATIVE_LLONG, d.gid.data(), offset, n, total, 1);
   writeRows(file, "kind", H5T_NATIVE_INT, d.kind.data(), offset, n, total, 1);
+  if (d.walls) {
+    writeRows(file, "wall_depth", H5T_NATIVE_DOUBLE, d.depth.data(), offset, n, total, 1);
+    writeRows(file, "wall_slip", H5T_NATIVE_DOUBLE, d.slip.data(), offset, n, total, 1);
+    writeRows(file, "wall_normal", H5T_NATIVE_DOUBLE, d.normal.data(), offset, n, total, dim);
+    writeRows(file, "volume", H5T_NATIVE_DOUBLE, d.volume.data(), offset, n, total, 1);
+  }
   const int ints[3] = {h.dimension, h.step, ranks};
   const double doubles[3] = {h.time, h.dt, h.kinetic_energy_initial};
   attribute(file, "dimension_step_ranks", H5T_NATIVE_INT, ints, 3);
@@ -103,6 +109,17 @@ CheckpointHeader readCheckpointFile(MPI_Comm comm, const std::string& path, Chec
   readRows(file, "p", H5T_NATIVE_DOUBLE, d.p.data(), offset, n, 1);
   readRows(file, "gid", H5T_NATIVE_LLONG, d.gid.data(), offset, n, 1);
   readRows(file, "kind", H5T_NATIVE_INT, d.kind.data(), offset, n, 1);
+  d.walls = H5Lexists(file, "wall_depth", H5P_DEFAULT) > 0;
+  if (d.walls) {
+    d.depth.resize(n);
+    d.slip.resize(n);
+    d.normal.resize(static_cast<std::size_t>(n) * dim);
+    d.volume.resize(n);
+    readRows(file, "volume", H5T_NATIVE_DOUBLE, d.volume.data(), offset, n, 1);
+    readRows(file, "wall_depth", H5T_NATIVE_DOUBLE, d.depth.data(), offset, n, 1);
+    readRows(file, "wall_slip", H5T_NATIVE_DOUBLE, d.slip.data(), offset, n, 1);
+    readRows(file, "wall_normal", H5T_NATIVE_DOUBLE, d.normal.data(), offset, n, dim);
+  }
   H5Fclose(file);
   return h;
 }

@@ -21,6 +21,8 @@ struct CheckpointData {
   std::vector<double> x, u, p;
   std::vector<long long> gid;
   std::vector<int> kind;
+  bool walls = false;                     ///< the wall fields below are present
+  std::vector<double> depth, slip, normal, volume;  ///< volume: walls keep their lattice volume
 };
 
 void writeCheckpointFile(MPI_Comm comm, const std::string& path, const CheckpointHeader& header, const CheckpointData& data);
@@ -46,6 +48,19 @@ template <int Dim> CheckpointData checkpointData(const Particles<Dim>& P) {
       d.x[Dim * i + c] = x(i, c);
       d.u[Dim * i + c] = u(i, c);
     }
+  if (P.hasWalls()) {
+    d.walls = true;
+    auto depth = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.depth);
+    auto slip = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.slip);
+    auto normal = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.normal);
+    auto volume = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.volume);
+    d.volume.assign(volume.data(), volume.data() + n);
+    d.depth.assign(depth.data(), depth.data() + n);
+    d.slip.assign(slip.data(), slip.data() + n);
+    d.normal.resize(static_cast<std::size_t>(n) * Dim);
+    for (int i = 0; i < n; ++i)
+      for (int c = 0; c < Dim; ++c) d.normal[Dim * i + c] = normal(i, c);
+  }
   return d;
 }
 
@@ -76,6 +91,23 @@ template <int Dim> Particles<Dim> particlesFromCheckpoint(const CheckpointData& 
   Kokkos::deep_copy(P.gid, g);
   Kokkos::deep_copy(P.kind, k);
   Kokkos::deep_copy(P.owner, o);
+  if (d.walls) {
+    P.enableWalls();
+    auto depth = Kokkos::create_mirror_view(P.depth);
+    auto slip = Kokkos::create_mirror_view(P.slip);
+    auto normal = Kokkos::create_mirror_view(P.normal);
+    auto volume = Kokkos::create_mirror_view(P.volume);
+    for (int i = 0; i < n; ++i) {
+      volume(i) = d.volume[i];
+      depth(i) = d.depth[i];
+      slip(i) = d.slip[i];
+      for (int c = 0; c < Dim; ++c) normal(i, c) = d.normal[Dim * i + c];
+    }
+    Kokkos::deep_copy(P.depth, depth);
+    Kokkos::deep_copy(P.slip, slip);
+    Kokkos::deep_copy(P.normal, normal);
+    Kokkos::deep_copy(P.volume, volume);
+  }
   return P;
 }
 

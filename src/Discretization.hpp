@@ -2,14 +2,20 @@
 #pragma once
 /// \brief The corrected-SPH discretization of a distributed particle set: halo and neighbour
 /// list (rebuilt when particles have moved too far), volumes and correction tensors (refreshed
-/// every step), and the operators on top of them.
+/// every step), and the operators on top of them. With walls, the operators' rows are the fluid
+/// particles (owned fluid first), wall particles keep their lattice volumes, and each fluid
+/// particle gets its distance to the wall for the mirror (kernels/WallMirror.hpp).
 #include "Halo.hpp"
+#include <kernels/ConvectionRows.hpp>
 #include <kernels/CorrectedDivergence.hpp>
 #include <kernels/CorrectedGradient.hpp>
 #include <kernels/CorrectedLaplacian.hpp>
 #include <kernels/GradientCorrection.hpp>
 #include <kernels/LaplacianCorrection.hpp>
+#include <kernels/MirroredVelocityGradient.hpp>
 #include <kernels/Volume.hpp>
+#include <kernels/WallDistance.hpp>
+#include <kernels/WallRows.hpp>
 
 namespace Isph {
 
@@ -17,23 +23,50 @@ template <int Dim, class Kernel> class Discretization {
 public:
   Discretization(MPI_Comm comm, const Box<Dim>& box, const Kernel& w, double skin) : halo_(comm, box), w_(w), skin_(skin) {}
 
+  /// Walls: how fluid particles find their wall distance, and its lower bound (length).
+  void setWalls(WallDistanceMethod method, double min_distance) {
+    walls_ = true;
+    method_ = method;
+    mirror_.min_distance = min_distance;
+    mirror_.per_pair = method == WallDistanceMethod::Normals;
+    const auto psi = flatWallFraction<Dim>(w_);
+    fraction_ = Kokkos::View<double*, MemSpace>("Isph::Discretization::wallFraction", psi.size());
+    auto host = Kokkos::create_mirror_view(fraction_);
+    for (std::size_t k = 0; k < psi.size(); ++k) host(k) = psi[k];
+    Kokkos::deep_copy(fraction_, host);
+  }
+
   /// New ghosts and neighbour list (collective); refresh() must follow.
   void rebuild(Particles<Dim>& P) {
     list_ = halo_.build(P, cutoff());
     nb_ = Neighborhood<Dim, MemSpace>(ConstPointView<Dim, MemSpace>(P.x), list_);
+    n_fluid_ = P.n_owned;
+    if (walls_) {
+      const auto kind = P.kind;
+      int nf = 0;
+      Kokkos::parallel_reduce("Isph::Discretization::countFluid", Kokkos::RangePolicy<ExecSpace>(0, P.n_owned),
+                              KOKKOS_LAMBDA(int i, int& a) { a += kind(i) == 0 ? 1 : 0; }, nf);
+      n_fluid_ = nf;  // fluid ids precede wall ids: the owned fluid rows are 0 ... nf - 1
+      halo_.update(P.depth);
+      halo_.update(P.slip);
+      halo_.update(P.normal);
+    }
+    fluid_ = nb_;
+    fluid_.n_rows = n_fluid_;
     if (static_cast<int>(G_.extent(0)) < P.n_owned) {
       G_ = TensorView<Dim, MemSpace>("Isph::Discretization::G", P.n_owned);
       L_ = TensorView<Dim, MemSpace>("Isph::Discretization::L", P.n_owned);
     }
   }
-  /// Volumes (owned, then to ghosts) and correction tensors for the current positions.
+  /// Volumes (fluid rows, then to ghosts) and correction tensors for the current positions.
   void refresh(Particles<Dim>& P) {
     const ExecSpace space;
     nb_.x = P.x;  // Particles may have reallocated
-    computeVolumes(space, nb_, w_, P.volume);
+    fluid_.x = P.x;
+    computeVolumes(space, fluid_, w_, P.volume);
     halo_.update(P.volume);
-    computeGradientCorrection(space, nb_, w_, ConstScalarView<MemSpace>(P.volume), G_);
-    computeLaplacianCorrection(space, nb_, w_, ConstScalarView<MemSpace>(P.volume), ConstTensorView<Dim, MemSpace>(G_), L_);
+    computeGradientCorrection(space, fluid_, w_, ConstScalarView<MemSpace>(P.volume), G_);
+    computeLaplacianCorrection(space, fluid_, w_, ConstScalarView<MemSpace>(P.volume), ConstTensorView<Dim, MemSpace>(G_), L_);
   }
 
   double cutoff() const { return w_.radius() + skin_; }
@@ -42,31 +75,65 @@ public:
   const Kernel& kernel() const { return w_; }
   const Halo<Dim>& halo() const { return halo_; }
   const NeighborList<MemSpace>& neighbors() const { return list_; }
+  /// Every owned row (fluid and wall).
   const Neighborhood<Dim, MemSpace>& neighborhood() const { return nb_; }
+  bool hasWalls() const { return walls_; }
+  /// Owned fluid particles: rows 0 ... numFluid() - 1.
+  int numFluid() const { return n_fluid_; }
+  const WallMirror& mirror() const { return mirror_; }
   ConstTensorView<Dim, MemSpace> G() const { return G_; }
   ConstTensorView<Dim, MemSpace> L() const { return L_; }
 
-  // operators on owned rows; f must hold current ghost values (halo().update(f))
+  // operators on the fluid rows; f must hold current ghost values (halo().update(f))
   void gradient(const Particles<Dim>& P, const ScalarView<MemSpace>& f, const PointView<Dim, MemSpace>& out) const {
-    correctedGradient(ExecSpace(), nb_, w_, ConstScalarView<MemSpace>(P.volume), G(), ConstScalarView<MemSpace>(f), out);
+    correctedGradient(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), G(), ConstScalarView<MemSpace>(f), out);
   }
   void divergence(const Particles<Dim>& P, const PointView<Dim, MemSpace>& u, const ScalarView<MemSpace>& out) const {
-    correctedDivergence(ExecSpace(), nb_, w_, ConstScalarView<MemSpace>(P.volume), G(), ConstPointView<Dim, MemSpace>(u), out);
+    correctedDivergence(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), G(), ConstPointView<Dim, MemSpace>(u), out);
   }
   void laplacian(const Particles<Dim>& P, const ScalarView<MemSpace>& f, const ScalarView<MemSpace>& out) const {
-    correctedLaplacian(ExecSpace(), nb_, w_, ConstScalarView<MemSpace>(P.volume), G(), L(), ConstScalarView<MemSpace>(f), out);
+    correctedLaplacian(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), G(), L(), ConstScalarView<MemSpace>(f), out);
   }
-  /// Laplacian rows on the neighbour list's pattern (what the implicit solver assembles).
+  /// Each fluid row's distance to the wall (walls only; after refresh()).
+  void wallDistances(Particles<Dim>& P) const {
+    computeWallDistance(ExecSpace(), fluid_, w_, method_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.volume),
+                        ConstPointView<Dim, MemSpace>(P.normal), Kokkos::View<const double*, MemSpace>(fraction_), P.depth);
+  }
+  /// Velocity gradient, wall neighbours mirrored (walls only).
+  void mirroredGradient(const Particles<Dim>& P, const PointView<Dim, MemSpace>& u, const TensorView<Dim, MemSpace>& out) const {
+    mirroredVelocityGradient(ExecSpace(), fluid_, w_, mirror_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.depth),
+                             ConstScalarView<MemSpace>(P.slip), ConstPointView<Dim, MemSpace>(P.normal), ConstScalarView<MemSpace>(P.volume), G(),
+                             ConstPointView<Dim, MemSpace>(u), out);
+  }
+  /// Laplacian rows on the neighbour list's pattern (what the implicit solver assembles), fluid rows.
   void laplacianRows(const Particles<Dim>& P, const ScalarView<MemSpace>& coeff) const {
-    laplacianCoefficients(ExecSpace(), nb_, w_, ConstScalarView<MemSpace>(P.volume), G(), L(), coeff);
+    laplacianCoefficients(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), G(), L(), coeff);
+  }
+  /// rows += scale (a . grad) on the fluid rows (Eulerian form: the advection term).
+  void addConvection(const Particles<Dim>& P, const PointView<Dim, MemSpace>& a, double scale, const ScalarView<MemSpace>& rows) const {
+    addConvectionRows(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), G(), ConstPointView<Dim, MemSpace>(a), scale, rows);
+  }
+  /// Velocity rows: wall neighbours folded in through the mirror, `known` the wall velocities' part.
+  void foldWalls(const Particles<Dim>& P, const ScalarView<MemSpace>& rows, const PointView<Dim, MemSpace>& known) const {
+    foldMirroredWalls(ExecSpace(), nb_, n_fluid_, mirror_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.depth),
+                      ConstScalarView<MemSpace>(P.slip), ConstPointView<Dim, MemSpace>(P.normal), ConstPointView<Dim, MemSpace>(P.u), rows, known);
+  }
+  /// Pressure rows of the wall particles: homogeneous Neumann by Shepard extension.
+  void neumannWallRows(const Particles<Dim>& P, const ScalarView<MemSpace>& rows) const {
+    shepardWallRows(ExecSpace(), nb_, n_fluid_, w_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.volume), rows);
   }
 
 private:
   Halo<Dim> halo_;
   Kernel w_;
   double skin_;
+  bool walls_ = false;
+  int n_fluid_ = 0;
+  WallDistanceMethod method_ = WallDistanceMethod::Normals;
+  WallMirror mirror_{0.0};
+  Kokkos::View<double*, MemSpace> fraction_;
   NeighborList<MemSpace> list_;
-  Neighborhood<Dim, MemSpace> nb_;
+  Neighborhood<Dim, MemSpace> nb_, fluid_;
   TensorView<Dim, MemSpace> G_, L_;
 };
 

@@ -19,6 +19,13 @@ template <int Dim> struct ParticleRecord {
   int kind;
 };
 
+/// The static data of a wall particle, sent with the same plan when the scene has walls.
+template <int Dim> struct WallRecord {
+  double depth;
+  double slip;
+  double normal[Dim];
+};
+
 template <int Dim> void migrate(MPI_Comm comm, Particles<Dim>& P, const Kokkos::View<const int*, MemSpace>& dest) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   using Record = ParticleRecord<Dim>;
@@ -59,6 +66,22 @@ template <int Dim> void migrate(MPI_Comm comm, Particles<Dim>& P, const Kokkos::
   const int m = plan.numRecv();
   Kokkos::View<Record*, MemSpace> recv(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Migration::recv"), m);
   plan.forward(send.data(), recv.data(), sizeof(Record));
+  const bool walls = P.hasWalls();
+  Kokkos::View<WallRecord<Dim>*, MemSpace> wall_recv;
+  if (walls) {
+    Kokkos::View<WallRecord<Dim>*, MemSpace> wall_send(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Migration::wallSend"), n);
+    wall_recv = Kokkos::View<WallRecord<Dim>*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Migration::wallRecv"), m);
+    const auto depth = P.depth, slip = P.slip;
+    const auto normal = P.normal;
+    Kokkos::parallel_for("Isph::Migration::packWalls", Policy(0, n), KOKKOS_LAMBDA(int i) {
+      WallRecord<Dim>& r = wall_send(count(dest(i)) + slot(i));
+      r.depth = depth(i);
+      r.slip = slip(i);
+      for (int d = 0; d < Dim; ++d) r.normal[d] = normal(i, d);
+    });
+    Kokkos::fence();
+    plan.forward(wall_send.data(), wall_recv.data(), sizeof(WallRecord<Dim>));
+  }
 
   // received order depends on the senders' thread timing: sort by global id to make it canonical
   Kokkos::View<GO*, MemSpace> keys(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Migration::keys"), m);
@@ -100,6 +123,16 @@ template <int Dim> void migrate(MPI_Comm comm, Particles<Dim>& P, const Kokkos::
     K(k) = r.kind;
     O(k) = rank;
   });
+  if (walls) {
+    const auto depth = P.depth, slip = P.slip;
+    const auto normal = P.normal;
+    Kokkos::parallel_for("Isph::Migration::unpackWalls", Policy(0, m), KOKKOS_LAMBDA(int k) {
+      const WallRecord<Dim>& r = wall_recv(order(k));
+      depth(k) = r.depth;
+      slip(k) = r.slip;
+      for (int d = 0; d < Dim; ++d) normal(k, d) = r.normal[d];
+    });
+  }
   Kokkos::fence();
   P.n_owned = m;
 }

@@ -34,6 +34,7 @@ long long writeParticleFile(MPI_Comm comm, const std::string& path, const Output
   Hdf5::writeRows(file, "pressure", H5T_NATIVE_DOUBLE, f.p.data(), offset, n, total, 1);
   Hdf5::writeRows(file, "gid", H5T_NATIVE_LLONG, f.gid.data(), offset, n, total, 1);
   Hdf5::writeRows(file, "rank", H5T_NATIVE_INT, f.rank.data(), offset, n, total, 1);
+  Hdf5::writeRows(file, "kind", H5T_NATIVE_INT, f.kind.data(), offset, n, total, 1);
   const hid_t aspace = H5Screate(H5S_SCALAR);
   const hid_t attr = H5Acreate2(file, "Time", H5T_NATIVE_DOUBLE, aspace, H5P_DEFAULT, H5P_DEFAULT);
   check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &time), "time attribute");
@@ -54,10 +55,11 @@ void writeXdmf(const std::string& dir, const std::vector<std::pair<int, double>>
       << "      <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\"/>\n"
       << "      <Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"" << n << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5
       << ":/positions</DataItem></Geometry>\n";
-    const char* attrs[4][4] = {{"velocity", "Vector", " 3", "Float\" Precision=\"8"},
+    const char* attrs[5][4] = {{"velocity", "Vector", " 3", "Float\" Precision=\"8"},
                                {"pressure", "Scalar", "", "Float\" Precision=\"8"},
                                {"gid", "Scalar", "", "Int\" Precision=\"8"},
-                               {"rank", "Scalar", "", "Int\" Precision=\"4"}};
+                               {"rank", "Scalar", "", "Int\" Precision=\"4"},
+                               {"kind", "Scalar", "", "Int\" Precision=\"4"}};
     for (const auto& a : attrs)
       o << "      <Attribute Name=\"" << a[0] << "\" AttributeType=\"" << a[1] << "\" Center=\"Node\"><DataItem Dimensions=\"" << n << a[2]
         << "\" NumberType=\"" << a[3] << "\" Format=\"HDF\">" << h5 << ":/" << a[0] << "</DataItem></Attribute>\n";

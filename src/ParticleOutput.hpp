@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \brief Particle output for ParaView: one HDF5 file per output step written collectively with
-/// parallel HDF5 (positions, velocity, pressure, gid, rank; 2D padded to 3 components), an XDMF
+/// parallel HDF5 (positions, velocity, pressure, gid, rank, kind; 2D padded to 3 components), an XDMF
 /// file per step, and a temporal collection particles.xmf over all steps so far.
 #include "Particles.hpp"
 #include <mpi.h>
@@ -14,7 +14,7 @@ namespace Isph {
 struct OutputFields {
   std::vector<double> x, u, p;
   std::vector<long long> gid;
-  std::vector<int> rank;
+  std::vector<int> rank, kind;  ///< kind: 0 fluid, 1 wall
 };
 
 /// Writes `fields` of every rank into `path` (collective); returns the global particle count.
@@ -33,7 +33,9 @@ public:
     auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.u);
     auto p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.p);
     auto g = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.gid);
+    auto k = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.kind);
     OutputFields f;
+    f.kind.assign(k.data(), k.data() + n);
     f.x.assign(3 * n, 0.0);
     f.u.assign(3 * n, 0.0);
     f.p.resize(n);

@@ -2,6 +2,7 @@
 #pragma once
 /// \brief The particle store: Kokkos Views of every per-particle field, owned particles first
 /// (sorted by global id after each migration), then ghosts in (owner rank, global id, image) order.
+/// Wall particles carry global ids after every fluid id, so the owned fluid particles come first.
 #include "Config.hpp"
 
 namespace Isph {
@@ -10,12 +11,16 @@ enum class Kind : int { Fluid = 0, Wall = 1 };
 
 template <int Dim> struct Particles {
   PointView<Dim, MemSpace> x;          ///< position (ghosts: shifted to their periodic image)
-  PointView<Dim, MemSpace> u;          ///< velocity
+  PointView<Dim, MemSpace> u;          ///< velocity (walls: the prescribed wall velocity)
   ScalarView<MemSpace> p;              ///< pressure
   ScalarView<MemSpace> volume;         ///< V_i = 1 / sum_j W_ij
   Kokkos::View<GO*, MemSpace> gid;     ///< global id: the row of the implicit matrices
   Kokkos::View<int*, MemSpace> kind;   ///< Kind
   Kokkos::View<int*, MemSpace> owner;  ///< owning rank (ghosts: where their values come from)
+  // wall data, allocated only in scenes with walls (enableWalls())
+  ScalarView<MemSpace> depth;          ///< walls: distance below the solid's surface; fluid: estimated distance to the wall
+  ScalarView<MemSpace> slip;           ///< walls: Robin coefficient beta (1/length); < 0: no-slip
+  PointView<Dim, MemSpace> normal;     ///< walls: unit normal of the surface, out of the solid
   int n_owned = 0;
   int n_ghost = 0;
 
@@ -25,6 +30,16 @@ template <int Dim> struct Particles {
 
   int size() const { return n_owned + n_ghost; }
   int capacity() const { return static_cast<int>(gid.extent(0)); }
+  bool hasWalls() const { return walls_; }
+
+  /// Allocates the wall fields (at the current capacity).
+  void enableWalls() {
+    if (walls_) return;
+    walls_ = true;
+    depth = ScalarView<MemSpace>("Isph::Particles::depth", capacity());
+    slip = ScalarView<MemSpace>("Isph::Particles::slip", capacity());
+    normal = PointView<Dim, MemSpace>("Isph::Particles::normal", capacity());
+  }
 
   /// Makes room for n particles, keeping the first size() of them. Grows by at least 25% so
   /// that repeated halo builds settle on a capacity and stop allocating.
@@ -38,7 +53,15 @@ template <int Dim> struct Particles {
     Kokkos::resize(gid, c);
     Kokkos::resize(kind, c);
     Kokkos::resize(owner, c);
+    if (walls_) {
+      Kokkos::resize(depth, c);
+      Kokkos::resize(slip, c);
+      Kokkos::resize(normal, c);
+    }
   }
+
+private:
+  bool walls_ = false;
 };
 
 } // namespace Isph

@@ -36,6 +36,11 @@ struct ProjectionSettings {
   bool singular_poisson = true;  ///< fully periodic: constant null space
   std::string null_space = "pin";    ///< pin (one row) or shift (regularise the diagonal)
   double null_space_shift = 1e-8;    ///< relative diagonal shift
+  double body_force[3] = {0.0, 0.0, 0.0};  ///< g, acceleration on the fluid
+  bool advect = true;  ///< false: particles stay where they are (Stokes flow, where the Lagrangian motion only disorders them)
+  // walls (used when the particles have wall data)
+  WallDistanceMethod wall_distance = WallDistanceMethod::Normals;
+  double wall_min_distance = 0.0;  ///< lower bound of a fluid particle's wall distance (length)
 };
 
 struct IterationCount {
@@ -61,7 +66,7 @@ struct RestartPoint {
 };
 
 inline std::vector<std::string> projectionPhases() {
-  return {"repartition", "migrate", "neighbors", "halo", "correction", "helmholtz", "poisson", "projection", "advection", "diagnostics", "output"};
+  return {"repartition", "migrate", "neighbors", "halo", "correction", "walls", "helmholtz", "poisson", "projection", "advection", "diagnostics", "output"};
 }
 
 template <int Dim, class Kernel> class ProjectionSolver {
@@ -72,6 +77,13 @@ public:
         partitioner_(comm), timer_(timer), time_(restart.time), steps_(restart.step) {
     MPI_Comm_rank(comm, &rank_);
     MPI_Comm_size(comm, &ranks_);
+    if (P_.hasWalls()) {
+      if (s_.theta == 0.0) throw std::invalid_argument("the explicit viscous term (theta = 0) is for periodic boxes only");
+    }
+    if (!s_.advect && s_.theta == 0.0) throw std::invalid_argument("fixed particles need the implicit velocity rows (theta in [0.5, 1])");
+    if (P_.hasWalls()) {
+      disc_.setWalls(s_.wall_distance, s_.wall_min_distance);
+    }
     if (!restart.boxes.empty()) {  // resume on the partition the checkpoint was written with
       partitioner_.setBoxes(restart.boxes);
     } else if (ranks_ > 1) {  // one rank has nothing to balance
@@ -99,6 +111,16 @@ public:
       auto t = timer_.time("correction");
       disc_.refresh(P_);
       disc_.laplacianRows(P_, rows_);
+      if (separatePoissonRows()) copyRows(rows_, poisson_rows_);  // the pressure's Laplacian, before advection and the mirror
+      // particles that stay in place (Eulerian form) carry no momentum: the advection term goes
+      // into the velocity rows, linearised about u^n: nu L - u^n . grad
+      if (!s_.advect) disc_.addConvection(P_, P_.u, -1.0 / s_.viscosity, rows_);
+    }
+    // 2b. walls: the fluid's wall distances, the mirror folded into the velocity rows, the
+    //     pressure's Neumann rows (a periodic box has no wall work)
+    if (disc_.hasWalls()) {
+      auto t = timer_.time("walls");
+      wallRows();
     }
     // 3. Helmholtz predictor: (I - theta dt nu L) u* = (I + (1 - theta) dt nu L) u^n - dt/rho grad p^n
     {
@@ -196,18 +218,22 @@ private:
   using Policy = Kokkos::RangePolicy<ExecSpace>;
 
   /// The list must hold every pair within the support at the step's midpoint positions.
-  bool rebuildDue() const { return force_rebuild_ || s_.rebuild_every_step || 2.0 * (max_displacement_ + 0.5 * s_.dt * max_speed_) >= skin_; }
+  bool rebuildDue() const {
+    if (!s_.advect) return force_rebuild_;  // fixed particles: one list for the whole run
+    return force_rebuild_ || s_.rebuild_every_step || 2.0 * (max_displacement_ + 0.5 * s_.dt * max_speed_) >= skin_;
+  }
 
   void moveToMidpoint() {
     const double half_dt = 0.5 * s_.dt;
     const auto x = P_.x, u = P_.u;
     const auto x_old = x_old_, un = un_;
     const auto p = P_.p, p_old = p_old_;
+    const int nf = s_.advect ? disc_.numFluid() : 0;  // walls stay where they are
     Kokkos::parallel_for("Isph::Projection::midpoint", Policy(0, P_.n_owned), KOKKOS_LAMBDA(int i) {
       for (int d = 0; d < Dim; ++d) {
         x_old(i, d) = x(i, d);
         un(i, d) = u(i, d);
-        x(i, d) += half_dt * u(i, d);
+        if (i < nf) x(i, d) += half_dt * u(i, d);
       }
       p_old(i) = p(i);
     });
@@ -231,7 +257,7 @@ private:
     if (force_rebuild_) max_speed_ = maxSpeed();  // equals what the last step computed, if any
     force_rebuild_ = false;
     // room for the half step to the midpoint, whatever the configured skin
-    skin_ = std::max(s_.skin, 1.1 * s_.dt * max_speed_);
+    skin_ = s_.advect ? std::max(s_.skin, 1.1 * s_.dt * max_speed_) : s_.skin;
     for (int d = 0; d < Dim; ++d)  // periodic images need the box to hold two cutoffs
       if (box_.periodic[d] && 2.0 * (disc_.kernel().radius() + skin_) > box_.length(d)) {
         fail("neighbors", "particles move " + std::to_string(s_.dt * max_speed_) + " per step: with the kernel support that exceeds half the periodic box (" +
@@ -289,8 +315,17 @@ private:
     }
     const double r = (1.0 - theta) / theta;
     if (r > 0.0) sys_.applyHelmholtz(un_, au_);
+    // fluid rows: + dt g, + dt nu b (the walls' part of L u, at both time levels); wall rows: u = u_w
+    const int nf = disc_.numFluid();
+    const bool walls = disc_.hasWalls();
+    const double c = dt * s_.viscosity;
+    const auto known = known_;
+    Kokkos::Array<double, 3> g;
+    for (int d = 0; d < 3; ++d) g[d] = s_.body_force[d];
     Kokkos::parallel_for("Isph::Projection::helmholtzRhs", Policy(0, n), KOKKOS_LAMBDA(int i) {
-      for (int d = 0; d < Dim; ++d) rhs(i, d) = un(i, d) + (r > 0.0 ? r * (un(i, d) - au(i, d)) : 0.0) - dt_rho * grad(i, d);
+      for (int d = 0; d < Dim; ++d)
+        rhs(i, d) = i >= nf ? un(i, d)
+                            : un(i, d) + (r > 0.0 ? r * (un(i, d) - au(i, d)) : 0.0) - dt_rho * grad(i, d) + dt * g[d] + (walls ? c * known(i, d) : 0.0);
     });
     record(sys_.solveHelmholtz(rhs_, ustar_cols_), helmholtz_its_, "Helmholtz");
   }
@@ -302,25 +337,34 @@ private:
       for (int d = 0; d < Dim; ++d) us(i, d) = usc(i, d);
     });
     disc_.halo().update(ustar_);
-    disc_.divergence(P_, ustar_, div_);
-    // tr(grad u grad u) = sum_ab d_a u_b d_b u_a, from the corrected gradient of each component
     disc_.halo().update(P_.u);  // u^n
-    const auto u = P_.u;
-    const auto comp = comp_;
-    const auto grad = grad_;
     const auto gu = grad_u_;
-    for (int c = 0; c < Dim; ++c) {
-      Kokkos::parallel_for("Isph::Projection::component", Policy(0, P_.size()), KOKKOS_LAMBDA(int i) { comp(i) = u(i, c); });
-      disc_.gradient(P_, comp_, grad_);
-      Kokkos::parallel_for("Isph::Projection::velocityGradient", Policy(0, n), KOKKOS_LAMBDA(int i) {
-        for (int a = 0; a < Dim; ++a) gu(i, a, c) = grad(i, a);
-      });
+    if (disc_.hasWalls()) {
+      divergenceWithWalls(ustar_, div_);
+      disc_.mirroredGradient(P_, P_.u, grad_u_);
+    } else {
+      disc_.divergence(P_, ustar_, div_);
+      // tr(grad u grad u) = sum_ab d_a u_b d_b u_a, from the corrected gradient of each component
+      const auto u = P_.u;
+      const auto comp = comp_;
+      const auto grad = grad_;
+      for (int c = 0; c < Dim; ++c) {
+        Kokkos::parallel_for("Isph::Projection::component", Policy(0, P_.size()), KOKKOS_LAMBDA(int i) { comp(i) = u(i, c); });
+        disc_.gradient(P_, comp_, grad_);
+        Kokkos::parallel_for("Isph::Projection::velocityGradient", Policy(0, n), KOKKOS_LAMBDA(int i) {
+          for (int a = 0; a < Dim; ++a) gu(i, a, c) = grad(i, a);
+        });
+      }
     }
-    const double scale = -s_.density / s_.dt, half_dt = 0.5 * s_.dt;
+    const double scale = -s_.density / s_.dt, half_dt = s_.advect ? 0.5 * s_.dt : 0.0;  // fixed particles: div u^{n+1} = 0 where they are
     const auto div = div_;
     const auto b = b_;
     const auto dp = dp_cols_;
+    const int nf = disc_.numFluid();
     Kokkos::parallel_for("Isph::Projection::poissonRhs", Policy(0, n), KOKKOS_LAMBDA(int i) {
+      dp(i, 0) = 0.0;
+      b(i, 0) = 0.0;  // wall rows: the Neumann extension
+      if (i >= nf) return;
       double tr = 0.0;
       for (int a = 0; a < Dim; ++a)
         for (int c = 0; c < Dim; ++c) tr += gu(i, a, c) * gu(i, c, a);
@@ -329,8 +373,8 @@ private:
     });
     // a pinned row turns any inconsistency into a point source there: make b as consistent as
     // the volumes (nearly the left null vector) allow. The shift sends it into the constant.
-    if (s_.singular_poisson) removeWeightedMean(Kokkos::subview(b_, Kokkos::ALL(), 0));
-    sys_.fillPoisson(rows_);
+    if (s_.singular_poisson) removeWeightedMean(Kokkos::subview(b_, Kokkos::ALL(), 0), nf);
+    sys_.fillPoisson(separatePoissonRows() ? poisson_rows_ : rows_);
     const auto st = sys_.solvePoisson(b_, dp_cols_);
     last_poisson_iterations_ = st.iterations;
     record(st, poisson_its_, "Poisson");
@@ -353,18 +397,22 @@ private:
     const auto u = P_.u;
     const auto us = ustar_cols_;
     const auto grad = grad_;
-    Kokkos::parallel_for("Isph::Projection::correct", Policy(0, n), KOKKOS_LAMBDA(int i) {
+    const int nf = disc_.numFluid();
+    Kokkos::parallel_for("Isph::Projection::correct", Policy(0, nf), KOKKOS_LAMBDA(int i) {
       for (int d = 0; d < Dim; ++d) u(i, d) = us(i, d) - dt_rho * grad(i, d);
     });
     if (s_.singular_poisson) removeWeightedMean(P_.p);  // report pressure with zero mean
     // diagnostic: what is left of the constraint the projection imposed (see the class comment)
     disc_.halo().update(P_.u);
-    disc_.divergence(P_, P_.u, div_);
+    if (disc_.hasWalls())
+      divergenceWithWalls(P_.u, div_);
+    else
+      disc_.divergence(P_, P_.u, div_);
     double dmax = 0.0;
     const auto div = div_;
     const auto gu = grad_u_;
-    const double half_dt = 0.5 * s_.dt;
-    Kokkos::parallel_reduce("Isph::Projection::divergence", Policy(0, n), KOKKOS_LAMBDA(int i, double& m) {
+    const double half_dt = s_.advect ? 0.5 * s_.dt : 0.0;
+    Kokkos::parallel_reduce("Isph::Projection::divergence", Policy(0, nf), KOKKOS_LAMBDA(int i, double& m) {
       double tr = 0.0;
       for (int a = 0; a < Dim; ++a)
         for (int c = 0; c < Dim; ++c) tr += gu(i, a, c) * gu(i, c, a);
@@ -392,7 +440,9 @@ private:
     const double half_dt = 0.5 * s_.dt;
     const auto x = P_.x, u = P_.u;
     const auto un = un_, x_ref = x_ref_, x_old = x_old_;
-    Kokkos::parallel_for("Isph::Projection::advect", Policy(0, n), KOKKOS_LAMBDA(int i) {
+    const int nf = disc_.numFluid();
+    if (!s_.advect) return;
+    Kokkos::parallel_for("Isph::Projection::advect", Policy(0, nf), KOKKOS_LAMBDA(int i) {
       for (int d = 0; d < Dim; ++d) x(i, d) = x_old(i, d) + half_dt * (un(i, d) + u(i, d));
     });
     if (s_.shifting > 0.0) {
@@ -403,10 +453,19 @@ private:
       disc_.gradient(P_, P_.p, grad_);
       const auto shift = shift_, grad = grad_;
       const auto p = P_.p;
-      Kokkos::parallel_for("Isph::Projection::shiftPressure", Policy(0, n), KOKKOS_LAMBDA(int i) {
+      Kokkos::parallel_for("Isph::Projection::shiftPressure", Policy(0, nf), KOKKOS_LAMBDA(int i) {
         for (int d = 0; d < Dim; ++d) p(i) += shift(i, d) * grad(i, d);
       });
-      for (int c = 0; c < Dim; ++c) {
+      if (disc_.hasWalls()) {  // the velocity gradient sees the walls through the mirror
+        disc_.halo().update(P_.u);
+        disc_.mirroredGradient(P_, P_.u, grad_aux_);
+        const auto ga = grad_aux_;
+        Kokkos::parallel_for("Isph::Projection::shiftVelocity", Policy(0, nf), KOKKOS_LAMBDA(int i) {
+          for (int c = 0; c < Dim; ++c)
+            for (int d = 0; d < Dim; ++d) u(i, c) += shift(i, d) * ga(i, d, c);
+        });
+      }
+      for (int c = 0; c < Dim && !disc_.hasWalls(); ++c) {
         const auto comp = comp_;
         Kokkos::parallel_for("Isph::Projection::shiftComponent", Policy(0, P_.size()), KOKKOS_LAMBDA(int i) { comp(i) = u(i, c); });
         disc_.gradient(P_, comp_, grad_);
@@ -414,12 +473,12 @@ private:
           for (int d = 0; d < Dim; ++d) u(i, c) += shift(i, d) * grad(i, d);
         });
       }
-      Kokkos::parallel_for("Isph::Projection::shiftMove", Policy(0, n), KOKKOS_LAMBDA(int i) {
+      Kokkos::parallel_for("Isph::Projection::shiftMove", Policy(0, nf), KOKKOS_LAMBDA(int i) {
         for (int d = 0; d < Dim; ++d) x(i, d) += shift(i, d);
       });
     }
     double m = 0.0;
-    Kokkos::parallel_reduce("Isph::Projection::displacement", Policy(0, n), KOKKOS_LAMBDA(int i, double& a) {
+    Kokkos::parallel_reduce("Isph::Projection::displacement", Policy(0, nf), KOKKOS_LAMBDA(int i, double& a) {
       double s = 0.0;
       for (int d = 0; d < Dim; ++d) s += (x(i, d) - x_ref(i, d)) * (x(i, d) - x_ref(i, d));
       a = Kokkos::Experimental::fmax(a, s);
@@ -450,7 +509,7 @@ private:
     const auto x_old = x_old_;
     const Box<Dim> box = box_;
     long long bad[2] = {0, 0};
-    Kokkos::parallel_reduce("Isph::Projection::checkPositions", Policy(0, P_.n_owned), KOKKOS_LAMBDA(int i, long long& a) {
+    Kokkos::parallel_reduce("Isph::Projection::checkPositions", Policy(0, disc_.numFluid()), KOKKOS_LAMBDA(int i, long long& a) {
       for (int d = 0; d < Dim; ++d) {
         const double v = x(i, d);
         const bool outside = !box.periodic[d] && (v < box.lo[d] - 0.5 * box.length(d) || v > box.hi[d] + 0.5 * box.length(d));
@@ -498,9 +557,10 @@ private:
                                                         : " solve failed: " + s.message));
   }
 
-  /// f -= sum V f / sum V over the owned particles of all ranks.
-  template <class View> void removeWeightedMean(const View& f) {
-    const int n = P_.n_owned;
+  /// f -= sum V f / sum V over the owned fluid particles of all ranks, from the first `n_apply`
+  /// owned rows (all by default: a constant shift keeps the walls' Neumann rows satisfied).
+  template <class View> void removeWeightedMean(const View& f, int n_apply = -1) {
+    const int n = disc_.numFluid();
     const auto V = P_.volume;
     double local[2] = {0.0, 0.0};
     Kokkos::parallel_reduce("Isph::Projection::mean", Policy(0, n), KOKKOS_LAMBDA(int i, double& a) { a += V(i) * f(i); }, local[0]);
@@ -508,7 +568,34 @@ private:
     double global[2];
     MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, comm_);
     const double mean = global[0] / global[1];
-    Kokkos::parallel_for("Isph::Projection::removeMean", Policy(0, n), KOKKOS_LAMBDA(int i) { f(i) -= mean; });
+    Kokkos::parallel_for("Isph::Projection::removeMean", Policy(0, n_apply < 0 ? P_.n_owned : n_apply), KOKKOS_LAMBDA(int i) { f(i) -= mean; });
+  }
+
+  /// Walls: the velocity rows with the mirror folded in (and its known part), and the pressure
+  /// rows with the walls' Neumann extension.
+  void wallRows() {
+    disc_.wallDistances(P_);
+    disc_.halo().update(P_.u);  // the ghost walls' velocities
+    disc_.foldWalls(P_, rows_, known_);
+    disc_.neumannWallRows(P_, poisson_rows_);
+  }
+
+  /// The velocity rows differ from the pressure's Laplacian (mirror, advection).
+  bool separatePoissonRows() const { return P_.hasWalls() || !s_.advect; }
+
+  static void copyRows(const ScalarView<MemSpace>& from, const ScalarView<MemSpace>& to) {
+    Kokkos::parallel_for("Isph::Projection::copyRows", Kokkos::RangePolicy<ExecSpace>(0, from.extent(0)), KOKKOS_LAMBDA(size_t k) { to(k) = from(k); });
+  }
+
+  /// div u on the fluid rows, walls mirrored.
+  void divergenceWithWalls(const PointView<Dim, MemSpace>& u, const ScalarView<MemSpace>& div) {
+    disc_.mirroredGradient(P_, u, grad_aux_);
+    const auto ga = grad_aux_;
+    Kokkos::parallel_for("Isph::Projection::trace", Policy(0, disc_.numFluid()), KOKKOS_LAMBDA(int i) {
+      double t = 0.0;
+      for (int d = 0; d < Dim; ++d) t += ga(i, d, d);
+      div(i) = t;
+    });
   }
 
   void wrapIntoBox() {
@@ -558,6 +645,13 @@ private:
       comp_ = ScalarView<MemSpace>("Isph::Projection::component", P_.capacity());
     }
     if (rows_.extent(0) != pairs) rows_ = ScalarView<MemSpace>("Isph::Projection::laplacianRows", pairs);
+    if (separatePoissonRows() && poisson_rows_.extent(0) != pairs) poisson_rows_ = ScalarView<MemSpace>("Isph::Projection::poissonRows", pairs);
+    if (P_.hasWalls()) {
+      if (static_cast<int>(known_.extent(0)) != n) {
+        known_ = PointView<Dim, MemSpace>("Isph::Projection::wallKnown", n);
+        grad_aux_ = TensorView<Dim, MemSpace>("Isph::Projection::gradAux", n);
+      }
+    }
   }
 
   MPI_Comm comm_;
@@ -574,10 +668,10 @@ private:
   bool force_rebuild_ = true, step_started_ = false;
   IterationCount helmholtz_its_, poisson_its_;
   std::string failure_;
-  ScalarView<MemSpace> rows_, div_, dp_, comp_, p_old_;
+  ScalarView<MemSpace> rows_, poisson_rows_, div_, dp_, comp_, p_old_;
   ColumnsView un_, rhs_, au_, ustar_cols_, coords_, b_, dp_cols_;
-  PointView<Dim, MemSpace> grad_, shift_, x_ref_, x_old_, ustar_;
-  TensorView<Dim, MemSpace> grad_u_;
+  PointView<Dim, MemSpace> grad_, shift_, x_ref_, x_old_, ustar_, known_;
+  TensorView<Dim, MemSpace> grad_u_, grad_aux_;
 };
 
 } // namespace Isph

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \brief The value a fluid particle i sees at a wall neighbour j (Morris mirroring, generalised to
+/// the Robin condition -du/dn = beta (u - u_w)): the profile through i that meets the condition at the
+/// wall, extended linearly to the wall particle's depth,
+///   f_j = alpha f_i + gamma u_w,  alpha = (1 - beta d_j) / (1 + beta d_i),  gamma = 1 - alpha,
+/// so no-slip (beta -> infinity) gives Morris' alpha = -d_j / d_i and free slip (beta = 0) the
+/// mirror f_j = f_i. Exact for profiles linear in the wall distance. d_i is bounded below so
+/// that a particle touching the wall does not make the factor explode.
+///
+/// d_i is taken per pair where the wall particle knows its surface (normals): the distance of i
+/// from j's tangent plane, n_j . (x_i - x_j) - depth_j. Near a corner a particle is then mirrored
+/// across each wall at its own distance from that wall (with one distance per particle, the
+/// nearer wall's, the other wall's mirror is too strong by their ratio).
+#include <Kokkos_Core.hpp>
+
+namespace Isph {
+
+struct WallMirror {
+  double min_distance;   ///< lower bound of d_i
+  bool per_pair = true;  ///< d_i from j's tangent plane (else the particle's own estimate)
+
+  /// d_i for the pair (i, j): n_j . r_ij = nr, depth_j, and i's own estimate depth_i.
+  KOKKOS_INLINE_FUNCTION double distance(double depth_i, double nr, double depth_j) const { return per_pair ? nr - depth_j : depth_i; }
+
+  /// alpha for fluid distance d_i, wall depth d_j and the wall's Robin coefficient (< 0: no-slip).
+  KOKKOS_INLINE_FUNCTION double alpha(double d_i, double d_j, double beta) const {
+    const double di = d_i > min_distance ? d_i : min_distance;
+    if (beta < 0.0) return -d_j / di;
+    return (1.0 - beta * d_j) / (1.0 + beta * di);
+  }
+};
+
+} // namespace Isph

@@ -1,0 +1,124 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Walled validation scenes against their references (REFERENCES.md sections 3-5).
+
+usage: test_walls.py ISPH SCENES_DIR MODE, MODE one of
+  channels  poiseuille / couette / slip channel: error < 1% at every sampled time at 40 across,
+            spatial order >= 1.5 from 20 to 40 (and the holmes wall distance < 1% at 40)
+  ranks     poiseuille at 1, 2 and 4 ranks: the same error; a 2-rank run restarted from its
+            checkpoint ends bit for bit where the uninterrupted one does (wall data migrate)
+  cavity    Re 100 at 32 particles per side within 0.06 of Ghia et al. (0.02 is met at 64; the
+            128 study is perf/refinement_study.py); Lagrangian particles stop with a diagnosis
+  cylinders drag F/(mu U) within 3% of Sangani & Acrivos at c = 0.1 and 0.2 (80 per cell)
+  duct      3D duct: error < 2.5% at 16 across, order >= 1.5 from 8 to 16
+  leave_out periodic scenes do no wall work; one rank does no repartitioning
+"""
+import os, shutil, subprocess, sys, tempfile
+import yaml
+from flowtest import ENV, check, finish, order, run
+
+isph, scenes, mode = sys.argv[1], sys.argv[2], sys.argv[3]
+quiet = ["progress.every=0"]
+
+
+def deck(name):
+    return os.path.join(scenes, name + ".yaml")
+
+
+def history_max(r):
+    return r["error"]["history_max_velocity_rms_relative"]
+
+
+if mode == "channels":
+    for scene, sets in (("poiseuille_2d", []), ("couette_2d", []), ("slip_channel_2d", [])):
+        errs = {}
+        for res in (20, 40):
+            code, r, err = run(isph, deck(scene), quiet + sets + [f"resolution={res}"])
+            check(code == 0 and r is not None, f"{scene} at {res} runs (exit {code}) {err[-300:] if code else ''}")
+            if r is None:
+                continue
+            e = r["error"]
+            errs[res] = (e["velocity_rms_relative"], history_max(r) if "history" in e else e["velocity_rms_relative"])
+            print(f"  {scene} {res}: final {errs[res][0]:.3e}, worst over time {errs[res][1]:.3e}, {r['time']['total_s']:.1f} s, "
+                  f"walls phase {r['time']['phases']['walls']['max']:.3f} s")
+        if len(errs) == 2:
+            check(errs[40][1] < 0.01, f"{scene}: relative L2 error at every sampled time {errs[40][1]:.3e} < 1% at 40 across")
+            p_final, p_worst = order(errs[20][0], errs[40][0], 20, 40), order(errs[20][1], errs[40][1], 20, 40)
+            check(p_final >= 1.5 and p_worst >= 1.5, f"{scene}: spatial order {p_final:.2f} (final), {p_worst:.2f} (worst time) >= 1.5")
+    code, r, _ = run(isph, deck("poiseuille_2d"), quiet + ["resolution=40", "walls.distance=holmes"])
+    check(code == 0 and history_max(r) < 0.01, f"poiseuille_2d with Holmes kernel-sum distances: {history_max(r):.3e} < 1% at 40")
+
+elif mode == "ranks":
+    errors = {}
+    for np in (1, 2, 4):
+        code, r, err = run(isph, deck("poiseuille_2d"), quiet + ["resolution=20", "time.end=0.25"], np=np)
+        check(code == 0 and r is not None, f"poiseuille_2d on {np} ranks runs {err[-300:] if code else ''}")
+        if r:
+            errors[np] = r["error"]["velocity_rms_relative"]
+    if len(errors) == 3:
+        spread = max(abs(errors[n] - errors[1]) / errors[1] for n in (2, 4))
+        check(spread < 1e-9, f"poiseuille_2d error independent of the rank count: {errors} (relative spread {spread:.1e})")
+    # restart with walls: 2 ranks, checkpoint at step 10 of 20, restart, same final state
+    out = tempfile.mkdtemp()
+    try:
+        base = [isph, deck("poiseuille_2d"), "--set", "progress.every=0", "--set", "resolution=20", "--set", "time.end=0.25", "--set", "time.dt=0.0125"]
+        mpi = ["mpirun", "--oversubscribe", "--bind-to", "none", "-np", "2"]
+        full = subprocess.run(mpi + base + ["--output", out + "/full"], capture_output=True, text=True, env=ENV)
+        half = subprocess.run(mpi + base + ["--set", "time.end=0.125", "--set", "checkpoint.every=10", "--output", out + "/half"],
+                              capture_output=True, text=True, env=ENV)
+        again = subprocess.run(mpi + base + ["--restart", out + "/half/checkpoint.h5", "--output", out + "/again"], capture_output=True, text=True, env=ENV)
+        ok = full.returncode == 0 and half.returncode == 0 and again.returncode == 0
+        check(ok, f"2-rank walled run, checkpoint and restart exit 0 ({full.returncode}, {half.returncode}, {again.returncode}) {again.stderr[-300:]}")
+        if ok:
+            a = yaml.safe_load(open(out + "/full/report.yaml"))["isph"]["error"]["velocity_rms"]
+            b = yaml.safe_load(open(out + "/again/report.yaml"))["isph"]["error"]["velocity_rms"]
+            check(a == b, f"restarted walled run ends bit for bit where the uninterrupted one does ({a!r} vs {b!r})")
+    finally:
+        shutil.rmtree(out, ignore_errors=True)
+
+elif mode == "cavity":
+    code, r, err = run(isph, deck("cavity_2d"), quiet + ["resolution=32"])
+    check(code == 0 and r is not None, f"cavity_2d at 32 runs (exit {code}) {err[-300:] if code else ''}")
+    if r:
+        g = r["error"]["ghia"]
+        print(f"  cavity 32: max deviation {g['max_abs_deviation']:.4f}, {r['time']['total_s']:.1f} s, {r['steps']} steps")
+        check(g["max_abs_deviation"] < 0.06, f"cavity Re 100 at 32: centreline u within {g['max_abs_deviation']:.4f} < 0.06 of Ghia et al.")
+    code, r, err = run(isph, deck("cavity_2d"), quiet + ["resolution=32", "particles.move=true", "time.end=5", "time.cfl=0.25", "shifting.coefficient=0.02"])
+    diagnosed = code != 0 and r is not None and r["valid"] is False and "step" in r.get("failure", "") and "phase" in r.get("failure", "")
+    check(diagnosed or (code == 0 and r["error"]["ghia"]["max_abs_deviation"] < 0.1),
+          f"Lagrangian cavity either stays accurate or stops with a diagnosis: exit {code}, {r.get('failure') if r else err[-200:]}")
+
+elif mode == "cylinders":
+    for c in (0.1, 0.2):
+        code, r, err = run(isph, deck("cylinder_array_2d"), quiet + [f"cylinder.solid_fraction={c}"])
+        check(code == 0 and r is not None, f"cylinder_array_2d c={c} runs {err[-300:] if code else ''}")
+        if r:
+            d = r["error"]["drag"]
+            print(f"  c={c}: F/(mu U) {d['F_over_mu_U']:.3f} vs {d['sangani_acrivos']}, {r['time']['total_s']:.1f} s")
+            check(abs(d["relative_error"]) < 0.03, f"drag at c={c} within {100 * d['relative_error']:.2f}% of Sangani & Acrivos (< 3%)")
+
+elif mode == "duct":
+    errs = {}
+    for res in (8, 16):
+        code, r, err = run(isph, deck("duct_3d"), quiet + [f"resolution={res}", "duct.length=1.0"])  # 8 spacings along z at 8 across
+        check(code == 0 and r is not None, f"duct_3d at {res} runs {err[-300:] if code else ''}")
+        if r:
+            errs[res] = r["error"]["velocity_rms_relative"]
+            print(f"  duct {res}: {errs[res]:.3e}, {r['particles']} particles, {r['time']['total_s']:.1f} s")
+    if len(errs) == 2:
+        check(errs[16] < 0.025, f"duct at 16 across: relative L2 error {errs[16]:.3e} < 2.5%")
+        p = order(errs[8], errs[16], 8, 16)
+        check(p >= 1.5, f"duct spatial order {p:.2f} >= 1.5")
+
+elif mode == "leave_out":
+    code, r, _ = run(isph, deck("taylor_green_2d"), quiet + ["resolution=32"])
+    ph = r["time"]["phases"]
+    check(code == 0 and ph["walls"]["max"] == 0.0 and "wall_particles" not in r, f"periodic box: no wall phase time ({ph['walls']['max']}) and no wall particles")
+    check(ph["repartition"]["max"] == 0.0 and r["neighbors"]["repartitions"] == 0, "one rank: no repartitioning")
+    code, r, _ = run(isph, deck("poiseuille_2d"), quiet + ["resolution=20", "time.end=0.1"])
+    ph = r["time"]["phases"]
+    check(code == 0 and ph["walls"]["max"] > 0.0 and r["wall_particles"] > 0, f"walled scene: wall phase {ph['walls']['max']:.4f} s, {r['wall_particles']} wall particles")
+    check(ph["repartition"]["max"] == 0.0, "walled scene on one rank: no repartitioning")
+
+else:
+    sys.exit(f"unknown mode {mode}")
+finish(f"walls.{mode}")
