@@ -42,7 +42,7 @@ struct FlowSettings {
   double energy_growth = 2.0, neighbor_factor = 4.0;
   bool advect = true;
   // walls
-  std::string wall_distance = "normals";
+  std::string wall_distance = "normals", wall_robin = "mirror";
   double wall_min_distance = 0.25;
 };
 
@@ -67,6 +67,8 @@ inline FlowSettings checkedSettings(const Teuchos::ParameterList& d) {
   if (d.isSublist("walls")) {
     s.wall_distance = d.sublist("walls").get<std::string>("distance");
     s.wall_min_distance = d.sublist("walls").get<double>("min_distance");
+    s.wall_robin = d.sublist("walls").get<std::string>("robin");
+    require(s.wall_robin == "mirror" || s.wall_robin == "boundary_force", "walls.robin must be mirror or boundary_force, got '" + s.wall_robin + "'");
     require(s.wall_distance == "normals" || s.wall_distance == "holmes", "walls.distance must be normals or holmes, got '" + s.wall_distance + "'");
     require(s.wall_min_distance > 0.0 && s.wall_min_distance <= 1.0, "walls.min_distance must be in (0, 1] spacings");
   }
@@ -432,6 +434,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& setting
   ps.singular_poisson = true;  // periodic, or walls with homogeneous Neumann: constants are in the null space
   ps.wall_distance = s.wall_distance == "holmes" ? WallDistanceMethod::Holmes : WallDistanceMethod::Normals;
   ps.wall_min_distance = s.wall_min_distance * dx;
+  ps.wall_robin = s.wall_robin;
   flow.configure(ps);
   ps.null_space = deck.sublist("solver").sublist("poisson").get<std::string>("null_space");
   ps.null_space_shift = deck.sublist("solver").sublist("poisson").get<double>("null_space_shift");

@@ -77,6 +77,7 @@ public:
   Particles<Dim> particles(MPI_Comm comm) {
     const Geometry<Dim> geometry(s_.solids, s_.box);
     Particles<Dim> P = makeWalledParticles<Dim>(comm, s_.box, s_.fluid_box, s_.sites, s_.dx, s_.thickness, geometry, counts_);
+    require(counts_.fluid > 0, "the solids leave no fluid particle in the domain");
     return P;
   }
   void initialize(Particles<Dim>&) const {}  // at rest; the walls carry their velocity
@@ -236,6 +237,7 @@ public:
     Teuchos::ParameterList& walls = p.sublist("walls");
     walls.set("distance", std::string("normals"), "a fluid particle's wall distance: normals (from the wall particles' surface points) or holmes (one-sided kernel sum)");
     walls.set("min_distance", 0.25, "lower bound of a fluid particle's wall distance in the mirror, in spacings");
+    walls.set("robin", std::string("mirror"), "slip (Robin) walls: mirror (the Robin profile through each pair) or boundary_force (Pan et al.: Neumann mirror plus a volumetric force)");
     p.sublist("solids", false, "extra solids (obstacles), each a map: type plane|box|circle|cylinder|sphere|spheres_file, its keys, velocity, slip");
     if (cavity) {
       p.sublist("fluid").remove("viscosity");  // nu = U L / Re

@@ -19,6 +19,7 @@ namespace Isph {
 struct WallMirror {
   double min_distance;   ///< lower bound of d_i
   bool per_pair = true;  ///< d_i from j's tangent plane (else the particle's own estimate)
+  bool boundary_force = false;  ///< slip walls by the continuous boundary force (BoundaryForce.hpp): the Neumann mirror here
 
   /// d_i for the pair (i, j): n_j . r_ij = nr, depth_j, and i's own estimate depth_i.
   KOKKOS_INLINE_FUNCTION double distance(double depth_i, double nr, double depth_j) const { return per_pair ? nr - depth_j : depth_i; }
@@ -27,6 +28,7 @@ struct WallMirror {
   KOKKOS_INLINE_FUNCTION double alpha(double d_i, double d_j, double beta) const {
     const double di = d_i > min_distance ? d_i : min_distance;
     if (beta < 0.0) return -d_j / di;
+    if (boundary_force) return 1.0;
     return (1.0 - beta * d_j) / (1.0 + beta * di);
   }
 };

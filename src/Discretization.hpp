@@ -6,6 +6,7 @@
 /// particles (owned fluid first), wall particles keep their lattice volumes, and each fluid
 /// particle gets its distance to the wall for the mirror (kernels/WallMirror.hpp).
 #include "Halo.hpp"
+#include <kernels/BoundaryForce.hpp>
 #include <kernels/ConvectionRows.hpp>
 #include <kernels/CorrectedDivergence.hpp>
 #include <kernels/CorrectedGradient.hpp>
@@ -24,8 +25,9 @@ public:
   Discretization(MPI_Comm comm, const Box<Dim>& box, const Kernel& w, double skin) : halo_(comm, box), w_(w), skin_(skin) {}
 
   /// Walls: how fluid particles find their wall distance, and its lower bound (length).
-  void setWalls(WallDistanceMethod method, double min_distance) {
+  void setWalls(WallDistanceMethod method, double min_distance, bool boundary_force) {
     walls_ = true;
+    mirror_.boundary_force = boundary_force;
     method_ = method;
     mirror_.min_distance = min_distance;
     mirror_.per_pair = method == WallDistanceMethod::Normals;
@@ -117,6 +119,9 @@ public:
   void foldWalls(const Particles<Dim>& P, const ScalarView<MemSpace>& rows, const PointView<Dim, MemSpace>& known) const {
     foldMirroredWalls(ExecSpace(), nb_, n_fluid_, mirror_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.depth),
                       ConstScalarView<MemSpace>(P.slip), ConstPointView<Dim, MemSpace>(P.normal), ConstPointView<Dim, MemSpace>(P.u), rows, known);
+    if (mirror_.boundary_force)
+      addBoundaryForce(ExecSpace(), fluid_, w_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.slip),
+                       ConstScalarView<MemSpace>(P.volume), G(), ConstPointView<Dim, MemSpace>(P.u), rows, known);
   }
   /// Pressure rows of the wall particles: homogeneous Neumann by Shepard extension.
   void neumannWallRows(const Particles<Dim>& P, const ScalarView<MemSpace>& rows) const {

@@ -41,6 +41,7 @@ struct ProjectionSettings {
   // walls (used when the particles have wall data)
   WallDistanceMethod wall_distance = WallDistanceMethod::Normals;
   double wall_min_distance = 0.0;  ///< lower bound of a fluid particle's wall distance (length)
+  std::string wall_robin = "mirror";  ///< slip walls: mirror (Robin mirroring) or boundary_force (Pan et al.)
 };
 
 struct IterationCount {
@@ -82,7 +83,7 @@ public:
     }
     if (!s_.advect && s_.theta == 0.0) throw std::invalid_argument("fixed particles need the implicit velocity rows (theta in [0.5, 1])");
     if (P_.hasWalls()) {
-      disc_.setWalls(s_.wall_distance, s_.wall_min_distance);
+      disc_.setWalls(s_.wall_distance, s_.wall_min_distance, s_.wall_robin == "boundary_force");
     }
     if (!restart.boxes.empty()) {  // resume on the partition the checkpoint was written with
       partitioner_.setBoxes(restart.boxes);

@@ -19,6 +19,9 @@ def deck(text, name=None):
 
 
 TG = "isph:\n  scene: taylor_green_2d\n"
+CH = "isph:\n  scene: poiseuille_2d\n  resolution: 20\n"
+poiseuille = os.path.join(scenes, "poiseuille_2d.yaml")
+spheres_bad = deck("0.5 0.5\n", "spheres_bad.txt")
 cases = [
     # the file itself
     ([os.path.join(tmp, "missing.yaml")], "cannot read deck"),
@@ -73,6 +76,32 @@ cases = [
     ([bench, "--set", "benchmark.particles_per_rank=10"], "benchmark.particles_per_rank must be at least 1000"),
     ([bench, "--set", "benchmark.quick=yes"], "--set benchmark.quick expects true or false"),
     ([bench, "--set", "resolution=64"], "--set: unknown key 'resolution'"),
+    # walls and solids
+    ([deck(CH + "  solids:\n    rock: 3\n")], "'solids.rock' expects a map with a type"),
+    ([deck(CH + "  solids:\n    rock:\n      radius: 0.1\n")], "'solids.rock.type' is missing"),
+    ([deck(CH + "  solids:\n    rock:\n      type: blob\n")], "'solids.rock.type' must be plane, box, circle"),
+    ([deck(CH + "  solids:\n    rock:\n      type: circle\n      center: [0.2, 0.5]\n      radiuss: 0.1\n")], "did you mean 'solids.rock.radius'"),
+    ([deck(CH + "  solids:\n    rock:\n      type: circle\n      center: [0.2]\n      radius: 0.1\n")], "'solids.rock.center' expects 2 numbers, got 1"),
+    ([deck(CH + "  solids:\n    rock:\n      type: circle\n      center: here\n      radius: 0.1\n")], "'solids.rock.center' expects a list of 2 numbers"),
+    ([deck(CH + "  solids:\n    rock:\n      type: circle\n      center: [0.2, 0.5]\n      radius: -0.1\n")], "'solids.rock.radius' must be > 0"),
+    ([deck(CH + "  solids:\n    rock:\n      type: sphere\n      center: [0.2, 0.5]\n      radius: 0.1\n")], "sphere needs a 3D scene"),
+    ([deck(CH + "  solids:\n    rock:\n      type: box\n      lo: [0.3, 0.5]\n      hi: [0.2, 0.6]\n")], "hi must exceed lo"),
+    ([deck(CH + "  solids:\n    rock:\n      type: plane\n      point: [0, 0.5]\n      normal: [0, 0]\n")], "'solids.rock.normal' must not be zero"),
+    ([deck(CH + "  solids:\n    rock:\n      type: circle\n      center: [0.2, 0.5]\n      radius: 0.1\n      slip: -2\n")], "'solids.rock.slip' must be >= 0"),
+    ([deck(CH + "  solids:\n    bed:\n      type: spheres_file\n      path: /nonexistent/beads.txt\n")], "cannot read '/nonexistent/beads.txt'"),
+    ([deck(CH + f"  solids:\n    bed:\n      type: spheres_file\n      path: {spheres_bad}\n")], "line 1 of"),
+    ([deck(CH + "  solids:\n    all:\n      type: box\n      lo: [-1, -1]\n      hi: [2, 2]\n")], "the solids leave no fluid"),
+    ([poiseuille, "--set", "walls.distance=guess"], "walls.distance must be normals or holmes"),
+    ([poiseuille, "--set", "walls.robin=penalty"], "walls.robin must be mirror or boundary_force"),
+    ([poiseuille, "--set", "walls.min_distance=0"], "walls.min_distance must be in (0, 1]"),
+    ([poiseuille, "--set", "channel.width=-1"], "channel.width must be > 0"),
+    ([poiseuille, "--set", "channel.length=0.1"], "needs at least two kernel supports plus skin"),
+    ([poiseuille, "--set", "time.theta=0"], "walls need theta in [0.5, 1]"),
+    ([poiseuille, "--set", "flow.body_force=0"], "flow.body_force must be > 0"),
+    ([os.path.join(scenes, "slip_channel_2d.yaml"), "--set", "walls.slip=-1"], "walls.slip must be > 0"),
+    ([os.path.join(scenes, "cylinder_array_2d.yaml"), "--set", "cylinder.solid_fraction=0.9"], "cylinder.solid_fraction must be in (0, pi/4)"),
+    ([os.path.join(scenes, "cavity_2d.yaml"), "--set", "reynolds=-5"], "reynolds must be in (0, 1e5]"),
+    ([os.path.join(scenes, "cavity_2d.yaml"), "--set", "fluid.viscosity=0.01"], "--set: unknown key 'fluid.viscosity'"),
     # the command line
     ([tg, "--set", "resolution"], "--set expects key=value"),
     ([tg, "--set"], "--set needs a value"),

@@ -3,7 +3,8 @@
 
 usage: test_walls.py ISPH SCENES_DIR MODE, MODE one of
   channels  poiseuille / couette / slip channel: error < 1% at every sampled time at 40 across,
-            spatial order >= 1.5 from 20 to 40 (and the holmes wall distance < 1% at 40)
+            spatial order >= 1.5 from 20 to 40 (and the holmes wall distance < 1% at 40; the
+            continuous boundary force on the slip channel: first order, < 10% at 40)
   ranks     poiseuille at 1, 2 and 4 ranks: the same error; a 2-rank run restarted from its
             checkpoint ends bit for bit where the uninterrupted one does (wall data migrate)
   cavity    Re 100 at 32 particles per side within 0.06 of Ghia et al. (0.02 is met at 64; the
@@ -44,6 +45,12 @@ if mode == "channels":
             check(errs[40][1] < 0.01, f"{scene}: relative L2 error at every sampled time {errs[40][1]:.3e} < 1% at 40 across")
             p_final, p_worst = order(errs[20][0], errs[40][0], 20, 40), order(errs[20][1], errs[40][1], 20, 40)
             check(p_final >= 1.5 and p_worst >= 1.5, f"{scene}: spatial order {p_final:.2f} (final), {p_worst:.2f} (worst time) >= 1.5")
+    cbf = {}
+    for res in (20, 40):  # Pan et al.'s continuous boundary force instead of the Robin mirror: first order
+        code, r, _ = run(isph, deck("slip_channel_2d"), quiet + [f"resolution={res}", "walls.robin=boundary_force"])
+        cbf[res] = r["error"]["velocity_rms_relative"] if code == 0 else float("nan")
+    p = order(cbf[20], cbf[40], 20, 40)
+    check(cbf[40] < 0.1 and p >= 0.9, f"slip channel, continuous boundary force: {cbf[40]:.3e} at 40, order {p:.2f} >= 0.9")
     code, r, _ = run(isph, deck("poiseuille_2d"), quiet + ["resolution=40", "walls.distance=holmes"])
     check(code == 0 and history_max(r) < 0.01, f"poiseuille_2d with Holmes kernel-sum distances: {history_max(r):.3e} < 1% at 40")
 
