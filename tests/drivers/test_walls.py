@@ -11,9 +11,11 @@ usage: test_walls.py ISPH SCENES_DIR MODE, MODE one of
             128 study is perf/refinement_study.py); Lagrangian particles stop with a diagnosis
   cylinders drag F/(mu U) within 3% of Sangani & Acrivos at c = 0.1 and 0.2 (80 per cell)
   duct      3D duct: error < 2.5% at 16 across, order >= 1.5 from 8 to 16
+  stiff     walled boxes at 99x the explicit viscous limit: a closed box under a body force stays
+            at rest; the cavity (CFL 88) reaches Ghia's profile within 0.05
   leave_out periodic scenes do no wall work; one rank does no repartitioning
 """
-import os, shutil, subprocess, sys, tempfile
+import math, os, shutil, subprocess, sys, tempfile
 import yaml
 from flowtest import ENV, check, finish, order, run
 
@@ -115,6 +117,31 @@ elif mode == "duct":
         check(errs[16] < 0.025, f"duct at 16 across: relative L2 error {errs[16]:.3e} < 2.5%")
         p = order(errs[8], errs[16], 8, 16)
         check(p >= 1.5, f"duct spatial order {p:.2f} >= 1.5")
+
+elif mode == "stiff":
+    # walled boxes (robustness issue): the Poisson problem with Neumann walls keeps the constant
+    # null space (handled by the same pin as the periodic box)
+    # 1. closed box (the channel blocked by a solid box) under a body force, dt = 99x the viscous
+    #    limit, backward Euler: the pressure balances the force, the fluid stays at rest
+    box = ["resolution=20", "channel.length=1.0", "flow.body_force=1.0", "time.dt=0.0703", "time.end=5", "time.theta=1.0"]
+    closed = os.path.join(tempfile.mkdtemp(), "closed.yaml")
+    with open(closed, "w") as f:
+        f.write("isph:\n  scene: poiseuille_2d\n  solids:\n    block:\n      type: box\n      lo: [0.8, -1.0]\n      hi: [1.2, 2.0]\n")
+    code, r, err = run(isph, closed, quiet + box)
+    ok = code == 0 and r is not None
+    check(ok, f"closed box at 99x the viscous limit runs (exit {code}) {err[-300:] if code else ''}")
+    if ok:
+        speed = math.sqrt(2 * r["energy"]["final"])  # rms speed; the force's velocity scale is g H^2 / nu = 1
+        check(r["dt_over_explicit_viscous_limit"] > 90 and speed < 1e-3,
+              f"closed box under g at {r['dt_over_explicit_viscous_limit']:.0f}x: rms speed {speed:.2e} < 1e-3 g H^2/nu (pressure balances g)")
+    # 2. the cavity at Re 100, dt = 99x the viscous limit (CFL 88), backward Euler: bounded, and
+    #    at the steady state within 0.05 of Ghia et al. (small steps at 32: 0.048)
+    code, r, err = run(isph, deck("cavity_2d"), quiet + ["resolution=32", "time.theta=1.0", "time.dt=2.75", "time.end=60"])
+    ok = code == 0 and r is not None
+    check(ok, f"cavity at 99x the viscous limit runs (exit {code}) {err[-300:] if code else ''}")
+    if ok:
+        g = r["error"]["ghia"]["max_abs_deviation"]
+        check(r["dt_over_explicit_viscous_limit"] > 90 and g < 0.05, f"cavity at {r['dt_over_explicit_viscous_limit']:.0f}x, CFL {r['cfl']:.0f}: {g:.4f} from Ghia (< 0.05)")
 
 elif mode == "leave_out":
     code, r, _ = run(isph, deck("taylor_green_2d"), quiet + ["resolution=32"])
