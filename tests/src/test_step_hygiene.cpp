@@ -8,6 +8,7 @@
 #include <kernels/WendlandC2.hpp>
 #include <src/AnalyticFlows.hpp>
 #include <src/ProjectionSolver.hpp>
+#include <src/WalledLattice.hpp>
 #include <map>
 #include <set>
 #include <string>
@@ -70,31 +71,12 @@ Teuchos::ParameterList systemParams() {
 
 } // namespace
 
-TEST(StepHygiene, NoDeepCopyOrLargeAllocationAfterTheFirstStep) {
+/// Steps `solver` once (building everything), records two more, and checks what they did.
+template <class Solver> void checkTwoSteps(Solver& solver) {
   namespace KT = Kokkos::Tools::Experimental;
+  events = Events();
   KT::set_begin_deep_copy_callback(onDeepCopy);
   KT::set_allocate_data_callback(onAllocate);
-  const int m = 32;
-  const double L = 2.0 * M_PI, dx = L / m;
-  const Box<2> box{{0.0, 0.0}, {L, L}, {true, true}};
-  const TaylorGreen flow{1.0, 1.0, 1.0};
-  auto P = makeLatticeParticles<2>(MPI_COMM_WORLD, box, {m, m}, 0.0, 1, InitialLayout::Blocks);
-  {
-    const auto x = P.x, u = P.u;
-    const auto p = P.p;
-    Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i) {
-      double xi[2] = {x(i, 0), x(i, 1)}, ue[2];
-      flow.velocity(xi, 0.0, ue);
-      u(i, 0) = ue[0];
-      u(i, 1) = ue[1];
-      p(i) = flow.pressure(xi, 0.0);
-    });
-  }
-  ProjectionSettings s;
-  s.dt = 0.02;
-  s.skin = 1.0 * dx;  // no rebuild for the recorded steps: they move < 0.2 dx each
-  PhaseTimer timer(projectionPhases());
-  ProjectionSolver<2, WendlandC2<2>> solver(MPI_COMM_WORLD, box, WendlandC2<2>(1.5 * dx), s, systemParams(), systemParams(), std::move(P), timer);
   solver.step();  // builds everything
   recording = true;
   solver.step();
@@ -118,3 +100,59 @@ TEST(StepHygiene, NoDeepCopyOrLargeAllocationAfterTheFirstStep) {
     if (!ok) ADD_FAILURE() << "allocation in a time step: '" << label << "' " << size << " bytes";
   }
 }
+
+TEST(StepHygiene, NoDeepCopyOrLargeAllocationAfterTheFirstStep) {
+  const int m = 32;
+  const double L = 2.0 * M_PI, dx = L / m;
+  const Box<2> box{{0.0, 0.0}, {L, L}, {true, true}};
+  const TaylorGreen flow{1.0, 1.0, 1.0};
+  auto P = makeLatticeParticles<2>(MPI_COMM_WORLD, box, {m, m}, 0.0, 1, InitialLayout::Blocks);
+  {
+    const auto x = P.x, u = P.u;
+    const auto p = P.p;
+    Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i) {
+      double xi[2] = {x(i, 0), x(i, 1)}, ue[2];
+      flow.velocity(xi, 0.0, ue);
+      u(i, 0) = ue[0];
+      u(i, 1) = ue[1];
+      p(i) = flow.pressure(xi, 0.0);
+    });
+  }
+  ProjectionSettings s;
+  s.dt = 0.02;
+  s.skin = 1.0 * dx;  // no rebuild for the recorded steps: they move < 0.2 dx each
+  PhaseTimer timer(projectionPhases());
+  ProjectionSolver<2, WendlandC2<2>> solver(MPI_COMM_WORLD, box, WendlandC2<2>(1.5 * dx), s, systemParams(), systemParams(), std::move(P), timer);
+  checkTwoSteps(solver);
+}
+
+/// A channel with a moving wall (the wall rows, the mirror, the Neumann rows), Lagrangian and with
+/// fixed particles (the advection rows).
+void walledChannel(bool move) {
+  const int m = 24, layers = 3;
+  const double dx = 1.0 / m;
+  Box<2> fluid{{0.0, 0.0}, {16 * dx, 1.0}, {true, false}};
+  Box<2> box = fluid;
+  box.lo[1] = -layers * dx;
+  box.hi[1] = 1.0 + layers * dx;
+  std::vector<Solid> solids(2);
+  solids[0].b[1] = 1.0;  // y = 0, normal into the fluid
+  solids[1].a[1] = 1.0;
+  solids[1].b[1] = -1.0;
+  solids[1].velocity[0] = 1.0;  // moving upper wall
+  const Geometry<2> geometry(solids, box);
+  WalledCounts counts;
+  auto P = makeWalledParticles<2>(MPI_COMM_WORLD, box, fluid, {16, m + 2 * layers}, dx, layers * dx, geometry, counts);
+  ProjectionSettings s;
+  s.dt = 0.005;
+  s.skin = 1.0 * dx;
+  s.body_force[0] = 8.0;
+  s.advect = move;
+  s.wall_min_distance = 0.25 * dx;
+  PhaseTimer timer(projectionPhases());
+  ProjectionSolver<2, WendlandC2<2>> solver(MPI_COMM_WORLD, box, WendlandC2<2>(1.5 * dx), s, systemParams(), systemParams(), std::move(P), timer);
+  checkTwoSteps(solver);
+}
+
+TEST(StepHygiene, WalledChannelLagrangian) { walledChannel(true); }
+TEST(StepHygiene, WalledChannelFixedParticles) { walledChannel(false); }
