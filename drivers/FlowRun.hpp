@@ -4,6 +4,7 @@
 /// sums against an exact solution, the benchmark section, and runFlow(), which runs a flow case
 /// (FlowCases.hpp: periodic exact solutions; WallCases.hpp: walled validation flows) through the
 /// projection solver and writes its report.
+#include "ReportFiles.hpp"
 #include "Scene.hpp"
 #include <kernels/FieldSums.hpp>
 #include <src/BuildInfo.hpp>
@@ -589,13 +590,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& setting
     if (s.bench)
       std::fprintf(stderr, "isph %s: FOM %.4g particle-steps/s over %d timed steps (%.2f s): %s\n", scene.c_str(),
                    static_cast<double>(n_total) * s.timed_steps / timed_s, s.timed_steps, timed_s, valid ? "VALID" : "INVALID");
-    const std::string text = report.str();
-    std::fputs(text.c_str(), stdout);
-    if (!options.output_dir.empty()) {
-      ::mkdir(options.output_dir.c_str(), 0755);
-      std::ofstream(options.output_dir + "/report.yaml") << text;
-      std::ofstream(options.output_dir + "/deck.yaml") << deckToYaml(deck);
-    }
+    publishReport(options, report, deck);
   }
   return valid ? 0 : 1;
 }

@@ -2,6 +2,7 @@
 // Scene `operators`: a perturbed lattice in the unit periodic box, distributed over the ranks,
 // with its halo, neighbour lists, correction tensors and operators; reports the operators'
 // errors on a manufactured field against their cost.
+#include "ReportFiles.hpp"
 #include "Scene.hpp"
 #include <kernels/FieldSums.hpp>
 #include <kernels/StandardLaplacian.hpp>
@@ -183,13 +184,7 @@ template <int Dim, class Kernel> int runScene(MPI_Comm comm, const Settings& s, 
     std::fprintf(stderr, "isph operators: %dD, %lld particles on %d rank(s), %lld pairs; errors: gradient %.3e, laplacian %.3e (uncorrected %.3e)\n",
                  Dim, totals[0], ranks, totals[2], std::sqrt(all.grad_e / all.grad_n), std::sqrt(all.lap_e / all.lap_n),
                  std::sqrt(all.std_e / all.lap_n));
-    const std::string text = report.str();
-    std::fputs(text.c_str(), stdout);
-    if (!options.output_dir.empty()) {
-      ::mkdir(options.output_dir.c_str(), 0755);
-      std::ofstream(options.output_dir + "/report.yaml") << text;
-      std::ofstream(options.output_dir + "/deck.yaml") << deckToYaml(deck);
-    }
+    publishReport(options, report, deck);
   }
   return 0;
 }
