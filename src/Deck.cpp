@@ -209,7 +209,9 @@ std::string describeDeck(const Teuchos::ParameterList& valid, const std::string&
     const auto& e = valid.entry(it);
     const std::string key = prefix + valid.name(it);
     if (e.isList()) {
-      s << describeDeck(Teuchos::getValue<Teuchos::ParameterList>(e), key + ".");
+      const auto& sub = Teuchos::getValue<Teuchos::ParameterList>(e);
+      if (sub.numParams() == 0 && !e.docString().empty()) s << "  " << key << " (a map of keys, default empty): " << e.docString() << "\n";
+      s << describeDeck(sub, key + ".");
       continue;
     }
     s << "  " << key << " (" << typeName(e) << ", default " << valueText(e) << ")";

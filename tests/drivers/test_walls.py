@@ -118,6 +118,23 @@ elif mode == "duct":
         p = order(errs[8], errs[16], 8, 16)
         check(p >= 1.5, f"duct spatial order {p:.2f} >= 1.5")
 
+    # spheres from a file (the bead pack's input) in the duct: they become wall particles
+    tmp = tempfile.mkdtemp()
+    beads = os.path.join(tmp, "beads.txt")
+    with open(beads, "w") as f:
+        f.write("# x y z radius\n0.5 0.5 0.25 0.2\n0.5 0.5 0.75 0.2\n")
+    with open(os.path.join(tmp, "beads.yaml"), "w") as f:
+        f.write(f"isph:\n  scene: duct_3d\n  solids:\n    bed:\n      type: spheres_file\n      path: {beads}\n")
+    base = quiet + ["resolution=8", "duct.length=1.0", "time.end=0.05"]
+    code, r, err = run(isph, os.path.join(tmp, "beads.yaml"), base)
+    code0, r0, _ = run(isph, deck("duct_3d"), base)
+    ok = code == 0 and code0 == 0 and r is not None and r0 is not None
+    check(ok, f"duct with two spheres from a file runs (exit {code}) {err[-300:] if code else ''}")
+    if ok:
+        check(r["fluid_particles"] < r0["fluid_particles"] and r["wall_particles"] > r0["wall_particles"] and "note" in r["error"],
+              f"the spheres replace fluid by wall particles ({r0['fluid_particles']} -> {r['fluid_particles']} fluid) and the report flags the custom solids")
+    shutil.rmtree(tmp, ignore_errors=True)
+
 elif mode == "stiff":
     # walled boxes (robustness issue): the Poisson problem with Neumann walls keeps the constant
     # null space (handled by the same pin as the periodic box)
