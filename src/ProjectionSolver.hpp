@@ -12,6 +12,12 @@
 /// div u^{n+1} = 0 on the midpoint geometry: the end-of-step values sit half a step away from
 /// where they belong, and there div u^{n+1} = (dt/2) tr(grad u grad u) + O(dt^2) (measured
 /// without it: a velocity error proportional to dt, independent of resolution, on ABC flow).
+///
+/// Walls (particles with wall data): the fluid rows come first; walls never move, their rows
+/// are the identity in the velocity system (u = u_w) and the Neumann extension in the pressure
+/// system, and the fluid rows see them through the mirror (kernels/WallMirror.hpp). A periodic
+/// box skips all of it. With `advect = false` the particles stay in place (Eulerian form): the
+/// advection term joins the velocity rows and the constraint is div u^{n+1} = 0 where they are.
 #include "Discretization.hpp"
 #include "LinearSystems.hpp"
 #include "Migration.hpp"
