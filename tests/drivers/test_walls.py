@@ -66,6 +66,12 @@ elif mode == "ranks":
     if len(errors) == 3:
         spread = max(abs(errors[n] - errors[1]) / errors[1] for n in (2, 4))
         check(spread < 1e-9, f"poiseuille_2d error independent of the rank count: {errors} (relative spread {spread:.1e})")
+    # fixed particles (Eulerian form) with a curved wall: the cylinder array's drag at 1 and 2 ranks
+    drag = {}
+    for np in (1, 2):
+        code, r, _ = run(isph, deck("cylinder_array_2d"), quiet + ["resolution=40"], np=np)
+        drag[np] = r["error"]["drag"]["F_over_mu_U"] if code == 0 and r else float("nan")
+    check(abs(drag[2] - drag[1]) < 1e-9 * drag[1], f"cylinder array drag at 1 and 2 ranks: {drag[1]!r} vs {drag[2]!r}")
     # restart with walls: 2 ranks, checkpoint at step 10 of 20, restart, same final state
     out = tempfile.mkdtemp()
     try:
