@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Walls: the mirror is exact for profiles linear in the wall distance (no-slip and Robin), on a
+// lattice channel periodic in x with wall layers below y = 0 and above y = 1; the pressure's
+// Neumann rows keep constants; the Holmes distance of the first layer is close to dx/2.
+#include "Spaces.hpp"
+#include <kernels/CorrectedLaplacian.hpp>
+#include <kernels/GradientCorrection.hpp>
+#include <kernels/LaplacianCorrection.hpp>
+#include <kernels/MirroredVelocityGradient.hpp>
+#include <kernels/NeighborList.hpp>
+#include <kernels/Volume.hpp>
+#include <kernels/WallDistance.hpp>
+#include <kernels/WallRows.hpp>
+#include <kernels/WendlandC2.hpp>
+#include <cmath>
+#include <vector>
+
+using namespace Isph;
+
+namespace {
+
+/// Fluid rows first, then wall particles, then periodic images (in x) of both.
+template <class Space> struct Channel {
+  using Mem = typename Space::memory_space;
+  static constexpr int layers = 3;
+  int m, n_fluid = 0, n_points = 0, total = 0;
+  double dx;
+  WendlandC2<2> w{1.0};
+  PointView<2, Mem> x, u, normal;
+  ScalarView<Mem> volume, depth, slip;
+  Kokkos::View<int*, Mem> kind;
+  NeighborList<Mem> list;
+  Neighborhood<2, Mem> nb;
+  TensorView<2, Mem> G, L;
+
+  /// u_x = a + y in the fluid; walls: bottom (y < 0) at u_bottom with Robin beta_bottom, top likewise (< 0: no-slip).
+  Channel(int m_, double a, double u_bottom, double beta_bottom, double u_top, double beta_top) : m(m_), dx(1.0 / m_) {
+    w = WendlandC2<2>(1.5 * dx);
+    struct P { double x, y, u, depth, slip, ny; int kind; };
+    std::vector<P> pts;
+    for (int pass = 0; pass < 2; ++pass)  // fluid, then walls
+      for (int j = -layers; j < m + layers; ++j)
+        for (int i = 0; i < m; ++i) {
+          const double px = (i + 0.5) * dx, py = (j + 0.5) * dx;
+          const bool fluid = j >= 0 && j < m;
+          if (fluid != (pass == 0)) continue;
+          if (fluid) pts.push_back({px, py, a + py, 0.0, -1.0, 0.0, 0});
+          else if (j < 0) pts.push_back({px, py, u_bottom, -py, beta_bottom, 1.0, 1});
+          else pts.push_back({px, py, u_top, py - 1.0, beta_top, -1.0, 1});
+        }
+    n_points = static_cast<int>(pts.size());
+    for (const auto& p : pts) n_fluid += p.kind == 0;
+    const double rc = w.radius();
+    for (int k = 0; k < n_points; ++k) {  // periodic images along x
+      if (pts[k].x < rc) pts.push_back(pts[k]), pts.back().x += 1.0;
+      if (pts[k].x > 1.0 - rc) pts.push_back(pts[k]), pts.back().x -= 1.0;
+    }
+    total = static_cast<int>(pts.size());
+    x = PointView<2, Mem>("Isph::Test::x", total);
+    u = PointView<2, Mem>("Isph::Test::u", total);
+    normal = PointView<2, Mem>("Isph::Test::normal", total);
+    volume = ScalarView<Mem>("Isph::Test::V", total);
+    depth = ScalarView<Mem>("Isph::Test::depth", total);
+    slip = ScalarView<Mem>("Isph::Test::slip", total);
+    kind = Kokkos::View<int*, Mem>("Isph::Test::kind", total);
+    auto hx = Kokkos::create_mirror_view(x), hu = Kokkos::create_mirror_view(u), hn = Kokkos::create_mirror_view(normal);
+    auto hV = Kokkos::create_mirror_view(volume), hd = Kokkos::create_mirror_view(depth), hs = Kokkos::create_mirror_view(slip);
+    auto hk = Kokkos::create_mirror_view(kind);
+    for (int k = 0; k < total; ++k) {
+      hx(k, 0) = pts[k].x;
+      hx(k, 1) = pts[k].y;
+      hu(k, 0) = pts[k].u;
+      hu(k, 1) = 0.0;
+      hn(k, 0) = 0.0;
+      hn(k, 1) = pts[k].ny;
+      hV(k) = dx * dx;
+      hd(k) = pts[k].depth;
+      hs(k) = pts[k].slip;
+      hk(k) = pts[k].kind;
+    }
+    Kokkos::deep_copy(x, hx);
+    Kokkos::deep_copy(u, hu);
+    Kokkos::deep_copy(normal, hn);
+    Kokkos::deep_copy(volume, hV);
+    Kokkos::deep_copy(depth, hd);
+    Kokkos::deep_copy(slip, hs);
+    Kokkos::deep_copy(kind, hk);
+    Space space;
+    list = buildNeighborList(space, ConstPointView<2, Mem>(x), n_fluid, total, rc);
+    nb = Neighborhood<2, Mem>(x, list);
+    G = TensorView<2, Mem>("Isph::Test::G", n_fluid);
+    L = TensorView<2, Mem>("Isph::Test::L", n_fluid);
+    // fluid volumes from the kernel sum (a lattice: dx^2 up to the sum's discreteness); walls keep dx^2
+    computeVolumes(space, nb, w, volume);
+    computeGradientCorrection(space, nb, w, ConstScalarView<Mem>(volume), G);
+    computeLaplacianCorrection(space, nb, w, ConstScalarView<Mem>(volume), ConstTensorView<2, Mem>(G), L);
+  }
+};
+
+template <class Space> void checkMirrorExact(double a, double u_bottom, double beta_bottom, double u_top, double beta_top) {
+  using Mem = typename Space::memory_space;
+  Channel<Space> c(16, a, u_bottom, beta_bottom, u_top, beta_top);
+  Space space;
+  const WallMirror mirror{0.25 * c.dx, true};
+  TensorView<2, Mem> gu("Isph::Test::gu", c.n_fluid);
+  mirroredVelocityGradient(space, c.nb, c.w, mirror, Kokkos::View<const int*, Mem>(c.kind), ConstScalarView<Mem>(c.depth), ConstScalarView<Mem>(c.slip),
+                           ConstPointView<2, Mem>(c.normal), ConstScalarView<Mem>(c.volume), ConstTensorView<2, Mem>(c.G), ConstPointView<2, Mem>(c.u), gu);
+  ScalarView<Mem> rows("Isph::Test::rows", c.list.numPairs());
+  laplacianCoefficients(space, c.nb, c.w, ConstScalarView<Mem>(c.volume), ConstTensorView<2, Mem>(c.G), ConstTensorView<2, Mem>(c.L), rows);
+  PointView<2, Mem> known("Isph::Test::known", c.n_fluid);
+  foldMirroredWalls(space, c.nb, c.n_fluid, mirror, Kokkos::View<const int*, Mem>(c.kind), ConstScalarView<Mem>(c.depth), ConstScalarView<Mem>(c.slip),
+                    ConstPointView<2, Mem>(c.normal), ConstPointView<2, Mem>(c.u), rows, known);
+  auto hg = IsphTest::toHost(gu);
+  auto hr = IsphTest::toHost(rows);
+  auto hk = IsphTest::toHost(known);
+  auto hu = IsphTest::toHost(c.u);
+  auto off = IsphTest::toHost(c.list.offset);
+  auto idx = IsphTest::toHost(c.list.index);
+  double worst_grad = 0.0, worst_lap = 0.0;
+  for (int i = 0; i < c.n_fluid; ++i) {
+    worst_grad = std::max({worst_grad, std::abs(hg(i, 1, 0) - 1.0), std::abs(hg(i, 0, 0)), std::abs(hg(i, 0, 1)), std::abs(hg(i, 1, 1))});
+    double lap = hk(i, 0);  // the walls' part; the folded rows hold no wall column
+    for (size_t k = off(i); k < off(i + 1); ++k) {
+      const int j = idx(k);
+      if (j >= c.n_fluid && hr(k) != 0.0 && !(j >= c.n_points)) ADD_FAILURE() << "a folded row keeps a wall column";
+      lap += hr(k) * hu(j, 0);
+    }
+    worst_lap = std::max(worst_lap, std::abs(lap));
+  }
+  EXPECT_LT(worst_grad, 1e-9) << "the mirrored gradient of a profile linear in the wall distance";
+  EXPECT_LT(worst_lap, 1e-7) << "the folded Laplacian of a linear profile (coefficients ~ 1/dx^2 = 256)";
+}
+
+template <class Space> class WallTest : public ::testing::Test {};
+TYPED_TEST_SUITE(WallTest, IsphTest::Spaces);
+
+TYPED_TEST(WallTest, NoSlipMirrorIsExactForCouetteFlow) { checkMirrorExact<TypeParam>(0.0, 0.0, -1.0, 1.0, -1.0); }
+
+TYPED_TEST(WallTest, RobinMirrorIsExactForLinearSlipProfiles) {
+  const double beta = 4.0;  // u = 1/beta + y: -du/dn = beta u at y = 0; the top wall moves so that it holds there too
+  checkMirrorExact<TypeParam>(1.0 / beta, 0.0, beta, 1.0 + 2.0 / beta, beta);
+}
+
+TYPED_TEST(WallTest, NeumannRowsKeepConstantsAndHolmesFindsTheFirstLayer) {
+  using Mem = typename TypeParam::memory_space;
+  Channel<TypeParam> c(16, 0.0, 0.0, -1.0, 0.0, -1.0);
+  TypeParam space;
+  // the wall rows need the walls as rows: a neighbourhood over every point that is not an image
+  const auto all = buildNeighborList(space, ConstPointView<2, Mem>(c.x), c.n_points, c.total, c.w.radius());
+  const Neighborhood<2, Mem> nb(c.x, all);
+  ScalarView<Mem> rows("Isph::Test::rows", all.numPairs());
+  shepardWallRows(space, nb, c.n_fluid, c.w, Kokkos::View<const int*, Mem>(c.kind), ConstScalarView<Mem>(c.volume), rows);
+  auto hr = IsphTest::toHost(rows);
+  auto off = IsphTest::toHost(all.offset);
+  for (int i = c.n_fluid; i < c.n_points; ++i) {
+    double sum = 0.0;
+    for (size_t k = off(i); k < off(i + 1); ++k) sum += hr(k);
+    EXPECT_NEAR(sum, 0.0, 1e-12) << "wall row " << i << " must vanish on constants";
+  }
+  // flat-wall fraction: 1/2 at the wall, 1 a support away, increasing
+  const auto psi = flatWallFraction<2>(c.w);
+  EXPECT_NEAR(psi.front(), 0.5, 1e-12);
+  EXPECT_NEAR(psi.back(), 1.0, 1e-6);
+  for (std::size_t k = 1; k < psi.size(); ++k) EXPECT_GE(psi[k], psi[k - 1]);
+  Kokkos::View<double*, Mem> table("Isph::Test::fraction", psi.size());
+  auto ht = Kokkos::create_mirror_view(table);
+  for (std::size_t k = 0; k < psi.size(); ++k) ht(k) = psi[k];
+  Kokkos::deep_copy(table, ht);
+  ScalarView<Mem> d("Isph::Test::d", c.total);
+  Kokkos::deep_copy(d, c.depth);
+  computeWallDistance(space, c.nb, c.w, WallDistanceMethod::Holmes, Kokkos::View<const int*, Mem>(c.kind), ConstScalarView<Mem>(c.volume),
+                      ConstPointView<2, Mem>(c.normal), Kokkos::View<const double*, Mem>(table), d);
+  auto hd = IsphTest::toHost(d);
+  auto hx = IsphTest::toHost(c.x);
+  for (int i = 0; i < c.n_fluid; ++i)
+    if (hx(i, 1) < c.dx) EXPECT_NEAR(hd(i), 0.5 * c.dx, 0.1 * c.dx) << "Holmes distance of the first layer";
+}
+
+} // namespace
