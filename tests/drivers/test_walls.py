@@ -7,8 +7,8 @@ usage: test_walls.py ISPH SCENES_DIR MODE, MODE one of
             continuous boundary force on the slip channel: first order, < 10% at 40)
   ranks     poiseuille at 1, 2 and 4 ranks: the same error; a 2-rank run restarted from its
             checkpoint ends bit for bit where the uninterrupted one does (wall data migrate)
-  cavity    Re 100 at 32 particles per side within 0.06 of Ghia et al. (0.02 is met at 64; the
-            128 study is perf/refinement_study.py); Lagrangian particles stop with a diagnosis
+  cavity    Re 100 within 0.02 of Ghia et al. at 64 particles per side (the issue asks it at 128:
+            perf/refinement_study.py --cavity 32,64,128); Lagrangian particles stop with a diagnosis
   cylinders drag F/(mu U) within 3% of Sangani & Acrivos at c = 0.1 and 0.2 (80 per cell)
   duct      3D duct: error < 2.5% at 16 across, order >= 1.5 from 8 to 16
   stiff     walled boxes at 99x the explicit viscous limit: a closed box under a body force stays
@@ -91,12 +91,15 @@ elif mode == "ranks":
         shutil.rmtree(out, ignore_errors=True)
 
 elif mode == "cavity":
-    code, r, err = run(isph, deck("cavity_2d"), quiet + ["resolution=32"])
-    check(code == 0 and r is not None, f"cavity_2d at 32 runs (exit {code}) {err[-300:] if code else ''}")
-    if r:
-        g = r["error"]["ghia"]
-        print(f"  cavity 32: max deviation {g['max_abs_deviation']:.4f}, {r['time']['total_s']:.1f} s, {r['steps']} steps")
-        check(g["max_abs_deviation"] < 0.06, f"cavity Re 100 at 32: centreline u within {g['max_abs_deviation']:.4f} < 0.06 of Ghia et al.")
+    dev = {}
+    for res in (32, 64):
+        code, r, err = run(isph, deck("cavity_2d"), quiet + [f"resolution={res}"])
+        check(code == 0 and r is not None, f"cavity_2d at {res} runs (exit {code}) {err[-300:] if code else ''}")
+        if r:
+            dev[res] = r["error"]["ghia"]["max_abs_deviation"]
+            print(f"  cavity {res}: max deviation {dev[res]:.4f}, {r['time']['total_s']:.1f} s, {r['steps']} steps")
+    if len(dev) == 2:
+        check(dev[64] < 0.02 and dev[64] < dev[32], f"cavity Re 100: centreline u within {dev[64]:.4f} < 0.02 of Ghia et al. at 64 ({dev[32]:.4f} at 32)")
     code, r, err = run(isph, deck("cavity_2d"), quiet + ["resolution=32", "particles.move=true", "time.end=5", "time.cfl=0.25", "shifting.coefficient=0.02"])
     diagnosed = code != 0 and r is not None and r["valid"] is False and "step" in r.get("failure", "") and "phase" in r.get("failure", "")
     check(diagnosed or (code == 0 and r["error"]["ghia"]["max_abs_deviation"] < 0.1),
