@@ -5,7 +5,8 @@
 Runs the isph driver on the periodic decks (Taylor-Green 2D, ABC 3D) and the walled validation
 decks at lists of resolutions and writes refinement.csv and refinement.png (matplotlib) into
 --out. Each scene's error is the one its report defines: the relative RMS velocity error at
-t_end (periodic, channels, duct), the largest deviation from Ghia et al. (cavity), the relative
+t_end (periodic, slip channel), its worst value over the sampled times t_end/2^k (Poiseuille,
+Couette, duct start-up), the largest deviation from Ghia et al. (cavity), the relative
 drag error against Sangani & Acrivos (cylinder array). Uses Debian's python3 (/usr/bin/python3).
 
   perf/refinement_study.py [--isph build/drivers/isph] [--np 1] [--out perf/results]
@@ -45,7 +46,7 @@ def error_of(scene, e):
         return e["ghia"]["max_abs_deviation"]
     if scene == "cylinder_array_2d":
         return abs(e["drag"]["relative_error"])
-    return e["velocity_rms_relative"]
+    return e.get("history_max_velocity_rms_relative", e["velocity_rms_relative"])  # transient references: the worst sampled time
 
 
 ylabels = {"cavity_2d": "max |u - u_Ghia| / U", "cylinder_array_2d": "|drag error| / drag"}
@@ -94,7 +95,7 @@ for scene, _ in scenes:
         a1.annotate(str(r), (x, y), textcoords="offset points", xytext=(4, 4), fontsize=8)
 for a, xl in ((a1, "wall time per run [s]"), (a2, "resolution (particles per side)")):
     a.set_xlabel(xl)
-    a.set_ylabel("error (relative RMS velocity at t_end; " + "; ".join(f"{k}: {v}" for k, v in ylabels.items()) + ")", fontsize=7)
+    a.set_ylabel("error (relative RMS velocity; " + "; ".join(f"{k}: {v}" for k, v in ylabels.items()) + ")", fontsize=7)
     a.grid(True, which="both", alpha=0.3)
     a.legend(fontsize=8)
 a1.set_title("error against run time")
