@@ -75,7 +75,7 @@ public:
   double spacing() const { return s_.dx; }
   Box<Dim> box() const { return s_.box; }
   Particles<Dim> particles(MPI_Comm comm) {
-    const Geometry<Dim> geometry(s_.solids, s_.box);
+    const Geometry<Dim> geometry(s_.solids, s_.box, s_.thickness);
     Particles<Dim> P = makeWalledParticles<Dim>(comm, s_.box, s_.fluid_box, s_.sites, s_.dx, s_.thickness, geometry, counts_);
     require(counts_.fluid > 0, "the solids leave no fluid particle in the domain");
     return P;

@@ -6,6 +6,8 @@
 /// surface normal (out of the solid). A voxel image would answer it from a distance transform.
 #include "Config.hpp"
 #include <kernels/Box.hpp>
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace Isph {
@@ -26,15 +28,49 @@ template <int Dim> struct SurfacePoint {
   double normal[Dim];
 };
 
+/// Many round solids (a bead pack) are binned on a grid of cells at least (largest radius +
+/// `reach`) wide, so that a point looks only at the 3^Dim cells around it: every solid it is
+/// inside of, or within `reach` of, has its centre there. Planes, boxes and 3D cylinders (not
+/// local) are always looked at. The answer for a point further than `reach` outside every solid
+/// is then "fluid" with an upper bound of its distance, which is all the lattice needs.
 template <int Dim> class Geometry {
 public:
-  Geometry(const std::vector<Solid>& solids, const Box<Dim>& box) : box_(box), solids_("Isph::Geometry::solids", solids.size()) {
+  Geometry(const std::vector<Solid>& solids, const Box<Dim>& box, double reach = 0.0) : box_(box), solids_("Isph::Geometry::solids", solids.size()) {
     auto host = Kokkos::create_mirror_view(solids_);
     for (std::size_t k = 0; k < solids.size(); ++k) host(k) = solids[k];
     Kokkos::deep_copy(solids_, host);
     n_ = static_cast<int>(solids.size());
+    std::vector<int> always, round;
+    double rmax = 0.0;
+    for (int k = 0; k < n_; ++k) {
+      const bool local = solids[k].type == Solid::Sphere || (solids[k].type == Solid::Cylinder && Dim == 2);
+      (local ? round : always).push_back(k);
+      if (local) rmax = std::max(rmax, solids[k].radius);
+    }
+    constexpr std::size_t bin_above = 16;  // a few solids: looking at all of them is cheaper
+    std::vector<int> offsets(1, 0), members;
+    if (round.size() > bin_above && reach > 0.0) {
+      long long cells = 1;
+      for (int d = 0; d < Dim; ++d) {
+        cells_[d] = std::max(1, static_cast<int>(std::floor(box.length(d) / (rmax + reach))));
+        cells *= cells_[d];
+      }
+      std::vector<std::vector<int>> bins(cells);
+      for (int k : round) bins[cellOf(solids[k].a)].push_back(k);
+      for (const auto& b : bins) {
+        members.insert(members.end(), b.begin(), b.end());
+        offsets.push_back(static_cast<int>(members.size()));
+      }
+      binned_ = true;
+    } else {
+      always.insert(always.end(), round.begin(), round.end());
+    }
+    always_ = toDevice("Isph::Geometry::always", always);
+    bin_offsets_ = toDevice("Isph::Geometry::binOffsets", offsets);
+    bin_members_ = toDevice("Isph::Geometry::binMembers", members);
   }
   int size() const { return n_; }
+  bool binned() const { return binned_; }
 
   /// The surface a point belongs to (callable in kernels through a copy of the Geometry): outside
   /// every solid, the nearest one; inside one or more, the one whose surface is closest (so that
@@ -43,15 +79,34 @@ public:
   KOKKOS_INLINE_FUNCTION SurfacePoint<Dim> nearest(const double (&x)[Dim]) const {
     SurfacePoint<Dim> best{1e300, -1, {}};
     bool inside = false;
-    for (int k = 0; k < n_; ++k) {
+    auto consider = [&](int k) {
       double n[Dim];
       const double d = distance(solids_(k), x, n);
-      const bool better = d <= 0.0 ? (!inside || d > best.distance) : (!inside && d < best.distance);
+      const bool better = d <= 0.0 ? (!inside || d > best.distance || (d == best.distance && k < best.solid))
+                                   : (!inside && (d < best.distance || (d == best.distance && k < best.solid)));
       if (better) {
         inside = inside || d <= 0.0;
         best.distance = d;
         best.solid = k;
         for (int c = 0; c < Dim; ++c) best.normal[c] = n[c];
+      }
+    };
+    for (size_t a = 0; a < always_.extent(0); ++a) consider(always_(a));
+    if (binned_) {
+      int home[Dim];
+      cellCoordinates(x, home);
+      for (int code = 0; code < Box<Dim>::numShifts(); ++code) {  // the 3^Dim cells around x
+        long long cell = 0, stride = 1;
+        bool skip = false;
+        for (int d = 0; d < Dim; ++d) {
+          int c = home[d] + Box<Dim>::shiftComponent(code, d);
+          if (box_.periodic[d]) c = (c % cells_[d] + cells_[d]) % cells_[d];
+          else if (c < 0 || c >= cells_[d]) skip = true;
+          cell += c * stride;
+          stride *= cells_[d];
+        }
+        if (skip) continue;
+        for (int m = bin_offsets_(cell); m < bin_offsets_(cell + 1); ++m) consider(bin_members_(m));
       }
     }
     return best;
@@ -59,6 +114,32 @@ public:
   Kokkos::View<const Solid*, MemSpace> solids() const { return solids_; }
 
 private:
+  template <class T> static Kokkos::View<const T*, MemSpace> toDevice(const char* label, const std::vector<T>& v) {
+    Kokkos::View<T*, MemSpace> d(std::string(label), v.size());
+    auto h = Kokkos::create_mirror_view(d);
+    for (std::size_t k = 0; k < v.size(); ++k) h(k) = v[k];
+    Kokkos::deep_copy(d, h);
+    return d;
+  }
+  KOKKOS_INLINE_FUNCTION void cellCoordinates(const double* x, int (&c)[Dim]) const {
+    for (int d = 0; d < Dim; ++d) {
+      double t = (x[d] - box_.lo[d]) / box_.length(d);
+      if (box_.periodic[d]) t -= Kokkos::Experimental::floor(t);
+      int k = static_cast<int>(t * cells_[d]);
+      c[d] = k < 0 ? 0 : (k >= cells_[d] ? cells_[d] - 1 : k);
+    }
+  }
+  long long cellOf(const double* x) const {
+    int c[Dim];
+    cellCoordinates(x, c);
+    long long cell = 0, stride = 1;
+    for (int d = 0; d < Dim; ++d) {
+      cell += c[d] * stride;
+      stride *= cells_[d];
+    }
+    return cell;
+  }
+
   /// Signed distance to one solid (> 0 outside) and the unit normal out of it.
   KOKKOS_INLINE_FUNCTION double distance(const Solid& s, const double (&x)[Dim], double (&n)[Dim]) const {
     double r[Dim];
@@ -113,6 +194,9 @@ private:
   Box<Dim> box_;
   Kokkos::View<Solid*, MemSpace> solids_;
   int n_ = 0;
+  bool binned_ = false;
+  int cells_[Dim] = {};
+  Kokkos::View<const int*, MemSpace> always_, bin_offsets_, bin_members_;
 };
 
 } // namespace Isph

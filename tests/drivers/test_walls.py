@@ -142,6 +142,35 @@ elif mode == "duct":
     if ok:
         check(r["fluid_particles"] < r0["fluid_particles"] and r["wall_particles"] > r0["wall_particles"] and "note" in r["error"],
               f"the spheres replace fluid by wall particles ({r0['fluid_particles']} -> {r['fluid_particles']} fluid) and the report flags the custom solids")
+    # many spheres (binned on a grid when there are more than 16): the lattice's fluid and wall
+    # counts equal a brute-force classification of the same sites
+    import random
+    rng = random.Random(7)
+    spheres = [(rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0.04, 0.12)) for _ in range(60)]
+    with open(beads, "w") as f:
+        f.writelines(f"{x!r} {y!r} {z!r} {r!r}\n" for x, y, z, r in spheres)
+    code, r, err = run(isph, os.path.join(tmp, "beads.yaml"), quiet + ["resolution=16", "duct.length=1.0", "time.end=0.001"])
+    check(code == 0 and r is not None, f"duct with 60 spheres runs (exit {code}) {err[-300:] if code else ''}")
+    if r:
+        dx, layers = 1.0 / 16, 3
+        planes = [((0, 0, 0), (1, 0, 0)), ((1, 0, 0), (-1, 0, 0)), ((0, 0, 0), (0, 1, 0)), ((0, 1, 0), (0, -1, 0))]
+        fluid = wall = 0
+        for i in range(16 + 2 * layers):
+            for j in range(16 + 2 * layers):
+                for k in range(16):
+                    p = ((i - layers + 0.5) * dx, (j - layers + 0.5) * dx, (k + 0.5) * dx)
+                    phis = [sum((p[d] - a[d]) * n[d] for d in range(3)) for a, n in planes]
+                    for x, y, z, rad in spheres:
+                        dz = p[2] - z
+                        dz -= math.floor(dz + 0.5)  # periodic along z
+                        phis.append(math.sqrt((p[0] - x) ** 2 + (p[1] - y) ** 2 + dz * dz) - rad)
+                    inside = [f for f in phis if f <= 0.0]
+                    if not inside:
+                        fluid += 1
+                    elif max(inside) > -layers * dx:
+                        wall += 1
+        check(r["fluid_particles"] == fluid and r["wall_particles"] == wall,
+              f"binned classification of 60 spheres: {r['fluid_particles']} fluid, {r['wall_particles']} wall; brute force {fluid}, {wall}")
     shutil.rmtree(tmp, ignore_errors=True)
 
 elif mode == "stiff":
