@@ -113,22 +113,29 @@ public:
       auto t = timer_.time("halo");
       disc_.halo().update(P_.x, true);
     }
-    // 2. volumes, correction tensors and the Laplacian's rows at the current positions
+    // 2. volumes, correction tensors and the Laplacian's rows at the current positions; fixed
+    //    particles (Eulerian form) keep those of their first step and only restore the rows
+    const bool geometry_moved = s_.advect || !geometry_current_;
     {
       auto t = timer_.time("correction");
-      disc_.refresh(P_);
-      disc_.laplacianRows(P_, rows_);
-      if (separatePoissonRows()) copyRows(rows_, poisson_rows_);  // the pressure's Laplacian, before advection and the mirror
-      // particles that stay in place (Eulerian form) carry no momentum: the advection term goes
-      // into the velocity rows, linearised about u^n: nu L - u^n . grad
+      if (geometry_moved) {
+        disc_.refresh(P_);
+        disc_.laplacianRows(P_, rows_);
+        if (separatePoissonRows()) copyRows(rows_, poisson_rows_);  // the pressure's Laplacian, before advection and the mirror
+      } else {
+        copyRows(poisson_rows_, rows_);  // fluid rows: the Laplacian (wall rows are emptied by the mirror's fold)
+      }
+      // particles that stay in place carry no momentum: the advection term goes into the
+      // velocity rows, linearised about u^n: nu L - u^n . grad
       if (!s_.advect) disc_.addConvection(P_, P_.u, -1.0 / s_.viscosity, rows_);
     }
     // 2b. walls: the fluid's wall distances, the mirror folded into the velocity rows, the
     //     pressure's Neumann rows (a periodic box has no wall work)
     if (disc_.hasWalls()) {
       auto t = timer_.time("walls");
-      wallRows();
+      wallRows(geometry_moved);
     }
+    geometry_current_ = true;
     // 3. Helmholtz predictor: (I - theta dt nu L) u* = (I + (1 - theta) dt nu L) u^n - dt/rho grad p^n
     {
       auto t = timer_.time("helmholtz");
@@ -291,6 +298,7 @@ private:
     sys_.setPattern(pattern, coords_, ns);
     checkNeighborCounts();
     max_displacement_ = 0.0;
+    geometry_current_ = false;
   }
 
   void predict() {
@@ -579,12 +587,12 @@ private:
   }
 
   /// Walls: the velocity rows with the mirror folded in (and its known part), and the pressure
-  /// rows with the walls' Neumann extension.
-  void wallRows() {
-    disc_.wallDistances(P_);
+  /// rows with the walls' Neumann extension (both from the geometry: once for fixed particles).
+  void wallRows(bool geometry_moved) {
+    if (geometry_moved) disc_.wallDistances(P_);
     disc_.halo().update(P_.u);  // the ghost walls' velocities
     disc_.foldWalls(P_, rows_, known_);
-    disc_.neumannWallRows(P_, poisson_rows_);
+    if (geometry_moved) disc_.neumannWallRows(P_, poisson_rows_);
   }
 
   /// The velocity rows differ from the pressure's Laplacian (mirror, advection).
@@ -673,6 +681,7 @@ private:
   double time_ = 0.0, max_displacement_ = 0.0, divergence_ = 0.0, max_speed_ = 0.0, skin_ = 0.0;
   int steps_ = 0, rebuilds_ = 0, repartitions_ = 0, last_poisson_iterations_ = 0;
   bool force_rebuild_ = true, step_started_ = false;
+  bool geometry_current_ = false;  ///< volumes, corrections and pressure rows are those of the current positions
   IterationCount helmholtz_its_, poisson_its_;
   std::string failure_;
   ScalarView<MemSpace> rows_, poisson_rows_, div_, dp_, comp_, p_old_;
