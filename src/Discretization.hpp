@@ -101,8 +101,8 @@ public:
     computeWallDistance(ExecSpace(), fluid_, w_, method_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.volume),
                         ConstPointView<Dim, MemSpace>(P.normal), Kokkos::View<const double*, MemSpace>(fraction_), P.depth);
   }
-  /// Velocity gradient, wall neighbours mirrored (walls only).
-  void mirroredGradient(const Particles<Dim>& P, const PointView<Dim, MemSpace>& u, const TensorView<Dim, MemSpace>& out) const {
+  /// Velocity gradient gu(i, a, c) = d_a u_c, wall neighbours (if any) seen through the mirror.
+  void velocityGradient(const Particles<Dim>& P, const PointView<Dim, MemSpace>& u, const TensorView<Dim, MemSpace>& out) const {
     mirroredVelocityGradient(ExecSpace(), fluid_, w_, mirror_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.depth),
                              ConstScalarView<MemSpace>(P.slip), ConstPointView<Dim, MemSpace>(P.normal), ConstScalarView<MemSpace>(P.volume), G(),
                              ConstPointView<Dim, MemSpace>(u), out);

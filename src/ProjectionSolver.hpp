@@ -354,23 +354,11 @@ private:
     disc_.halo().update(ustar_);
     disc_.halo().update(P_.u);  // u^n
     const auto gu = grad_u_;
-    if (disc_.hasWalls()) {
+    if (disc_.hasWalls())
       divergenceWithWalls(ustar_, div_);
-      disc_.mirroredGradient(P_, P_.u, grad_u_);
-    } else {
+    else
       disc_.divergence(P_, ustar_, div_);
-      // tr(grad u grad u) = sum_ab d_a u_b d_b u_a, from the corrected gradient of each component
-      const auto u = P_.u;
-      const auto comp = comp_;
-      const auto grad = grad_;
-      for (int c = 0; c < Dim; ++c) {
-        Kokkos::parallel_for("Isph::Projection::component", Policy(0, P_.size()), KOKKOS_LAMBDA(int i) { comp(i) = u(i, c); });
-        disc_.gradient(P_, comp_, grad_);
-        Kokkos::parallel_for("Isph::Projection::velocityGradient", Policy(0, n), KOKKOS_LAMBDA(int i) {
-          for (int a = 0; a < Dim; ++a) gu(i, a, c) = grad(i, a);
-        });
-      }
-    }
+    disc_.velocityGradient(P_, P_.u, grad_u_);  // for tr(grad u grad u) = sum_ab d_a u_b d_b u_a
     const double scale = -s_.density / s_.dt, half_dt = s_.advect ? 0.5 * s_.dt : 0.0;  // fixed particles: div u^{n+1} = 0 where they are
     const auto div = div_;
     const auto b = b_;
@@ -451,7 +439,6 @@ private:
   }
 
   void advect() {
-    const int n = P_.n_owned;
     const double half_dt = 0.5 * s_.dt;
     const auto x = P_.x, u = P_.u;
     const auto un = un_, x_ref = x_ref_, x_old = x_old_;
@@ -471,23 +458,12 @@ private:
       Kokkos::parallel_for("Isph::Projection::shiftPressure", Policy(0, nf), KOKKOS_LAMBDA(int i) {
         for (int d = 0; d < Dim; ++d) p(i) += shift(i, d) * grad(i, d);
       });
-      if (disc_.hasWalls()) {  // the velocity gradient sees the walls through the mirror
-        disc_.halo().update(P_.u);
-        disc_.mirroredGradient(P_, P_.u, grad_aux_);
-        const auto ga = grad_aux_;
-        Kokkos::parallel_for("Isph::Projection::shiftVelocity", Policy(0, nf), KOKKOS_LAMBDA(int i) {
-          for (int c = 0; c < Dim; ++c)
-            for (int d = 0; d < Dim; ++d) u(i, c) += shift(i, d) * ga(i, d, c);
-        });
-      }
-      for (int c = 0; c < Dim && !disc_.hasWalls(); ++c) {
-        const auto comp = comp_;
-        Kokkos::parallel_for("Isph::Projection::shiftComponent", Policy(0, P_.size()), KOKKOS_LAMBDA(int i) { comp(i) = u(i, c); });
-        disc_.gradient(P_, comp_, grad_);
-        Kokkos::parallel_for("Isph::Projection::shiftVelocity", Policy(0, n), KOKKOS_LAMBDA(int i) {
-          for (int d = 0; d < Dim; ++d) u(i, c) += shift(i, d) * grad(i, d);
-        });
-      }
+      disc_.velocityGradient(P_, P_.u, grad_u_);  // u's ghosts are current since the projection
+      const auto gu = grad_u_;
+      Kokkos::parallel_for("Isph::Projection::shiftVelocity", Policy(0, nf), KOKKOS_LAMBDA(int i) {
+        for (int c = 0; c < Dim; ++c)
+          for (int d = 0; d < Dim; ++d) u(i, c) += shift(i, d) * gu(i, d, c);
+      });
       Kokkos::parallel_for("Isph::Projection::shiftMove", Policy(0, nf), KOKKOS_LAMBDA(int i) {
         for (int d = 0; d < Dim; ++d) x(i, d) += shift(i, d);
       });
@@ -604,7 +580,7 @@ private:
 
   /// div u on the fluid rows, walls mirrored.
   void divergenceWithWalls(const PointView<Dim, MemSpace>& u, const ScalarView<MemSpace>& div) {
-    disc_.mirroredGradient(P_, u, grad_aux_);
+    disc_.velocityGradient(P_, u, grad_aux_);
     const auto ga = grad_aux_;
     Kokkos::parallel_for("Isph::Projection::trace", Policy(0, disc_.numFluid()), KOKKOS_LAMBDA(int i) {
       double t = 0.0;
