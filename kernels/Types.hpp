@@ -10,6 +10,8 @@ template <int Dim, class MemSpace> using PointView = Kokkos::View<double* [Dim],
 template <int Dim, class MemSpace> using ConstPointView = Kokkos::View<const double* [Dim], MemSpace>;
 template <class MemSpace> using ScalarView = Kokkos::View<double*, MemSpace>;
 template <class MemSpace> using ConstScalarView = Kokkos::View<const double*, MemSpace>;
+/// n x columns in Tpetra::MultiVector's layout (the solvers' right-hand sides and solutions).
+template <class MemSpace> using MultiColumnView = Kokkos::View<double**, Kokkos::LayoutLeft, MemSpace>;
 template <int Dim, class MemSpace> using TensorView = Kokkos::View<double* [Dim][Dim], MemSpace>;
 template <int Dim, class MemSpace> using ConstTensorView = Kokkos::View<const double* [Dim][Dim], MemSpace>;
 

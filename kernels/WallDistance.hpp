@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-/// \brief Each fluid particle's distance to the wall, for Morris mirroring (REFERENCES.md section 3):
+/// \brief Each fluid particle's distance to the wall, for Morris mirroring (docs/METHOD.md §3):
 /// - normals: from the wall neighbours' surface points, d_i = min_j n_j . (x_i - x_j) - depth_j
 ///   (exact at planes; wall particles carry their depth and normal, as a voxel image's distance
 ///   transform would give them);

@@ -51,7 +51,8 @@ void copyOut(const mv_t& from, const ColumnsView& to) {
 }
 
 struct System {
-  std::string name, solver_name, reuse;
+  std::string name;
+  SystemSettings settings;
   Teuchos::RCP<Teuchos::ParameterList> belos, muelu;
   Teuchos::RCP<matrix_t> A;
   Teuchos::RCP<prec_t> M;
@@ -60,16 +61,9 @@ struct System {
   Teuchos::RCP<mv_t> x, b;
   bool new_pattern = true;
 
-  System(const std::string& n, const Teuchos::ParameterList& p) : name(n) {
-    solver_name = p.get<std::string>("solver");
-    reuse = p.sublist("preconditioner").get<std::string>("reuse");
-    belos = Teuchos::rcp(new Teuchos::ParameterList(p.sublist("Belos")));
-    muelu = Teuchos::rcp(new Teuchos::ParameterList(p.sublist("MueLu")));
-    if (solver_name != "GMRES" && solver_name != "CG")
-      throw std::invalid_argument("solver." + name + ".solver must be GMRES or CG, got '" + solver_name + "'");
-    if (reuse != "refresh" && reuse != "keep" && reuse != "rebuild")
-      throw std::invalid_argument("solver." + name + ".preconditioner.reuse must be refresh, keep or rebuild, got '" + reuse + "'");
-  }
+  System(const std::string& n, const Teuchos::ParameterList& p)
+      : name(n), settings(systemSettings(n, p)), belos(Teuchos::rcp(new Teuchos::ParameterList(settings.belos))),
+        muelu(Teuchos::rcp(new Teuchos::ParameterList(settings.muelu))) {}
 
   /// A Trilinos exception (a breakdown in MueLu's setup or Belos) is a failed solve, reported
   /// with its message, not a crash.
@@ -99,12 +93,12 @@ struct System {
     copyIn(rhs, *b);
     copyIn(guess, *x);
     double t = MPI_Wtime();
-    if (M.is_null() || new_pattern || reuse == "rebuild") {
+    if (M.is_null() || new_pattern || settings.reuse == PreconditionerReuse::Rebuild) {
       Teuchos::ParameterList ml(*muelu);
       ml.sublist("user data").set("Coordinates", coordinates);
       M = MueLu::CreateTpetraPreconditioner(Teuchos::rcp_implicit_cast<op_t>(A), ml);
       problem = Teuchos::null;
-    } else if (reuse == "refresh") {
+    } else if (settings.reuse == PreconditionerReuse::Refresh) {
       MueLu::ReuseTpetraPreconditioner(A, *M);
     }
     new_pattern = false;
@@ -114,7 +108,7 @@ struct System {
     if (problem.is_null()) {
       problem = Teuchos::rcp(new problem_t(A, x, b));
       problem->setRightPrec(M);
-      if (solver.is_null()) solver = Belos::SolverFactory<SC, mv_t, op_t>().create(solver_name, belos);
+      if (solver.is_null()) solver = Belos::SolverFactory<SC, mv_t, op_t>().create(choiceName(settings.solver, krylovSolvers()), belos);
     }
     problem->setProblem(x, b);
     solver->setProblem(problem);
@@ -130,6 +124,24 @@ struct System {
 };
 } // namespace
 
+const Choices<KrylovSolver>& krylovSolvers() {
+  static const Choices<KrylovSolver> c{{"GMRES", KrylovSolver::GMRES}, {"CG", KrylovSolver::CG}};
+  return c;
+}
+const Choices<PreconditionerReuse>& preconditionerReuses() {
+  static const Choices<PreconditionerReuse> c{{"refresh", PreconditionerReuse::Refresh}, {"keep", PreconditionerReuse::Keep}, {"rebuild", PreconditionerReuse::Rebuild}};
+  return c;
+}
+
+SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterList& p) {
+  SystemSettings s;
+  s.solver = choose("solver." + name + ".solver", p.get<std::string>("solver"), krylovSolvers());
+  s.reuse = choose("solver." + name + ".preconditioner.reuse", p.sublist("preconditioner").get<std::string>("reuse"), preconditionerReuses());
+  s.belos = p.sublist("Belos");
+  s.muelu = p.sublist("MueLu");
+  return s;
+}
+
 struct LinearSystems::Impl {
   MPI_Comm comm;
   Teuchos::RCP<const Teuchos::Comm<int>> tcomm;
@@ -139,12 +151,13 @@ struct LinearSystems::Impl {
   Teuchos::RCP<mv_t> coordinates;
   MatrixPattern pattern;
   System helmholtz, poisson;
-  Impl(MPI_Comm c, const Teuchos::ParameterList& h, const Teuchos::ParameterList& p)
-      : comm(c), tcomm(Teuchos::rcp(new Teuchos::MpiComm<int>(c))), helmholtz("helmholtz", h), poisson("poisson", p) {}
+  bool with_helmholtz;
+  Impl(MPI_Comm c, const Teuchos::ParameterList& h, const Teuchos::ParameterList& p, bool with_h)
+      : comm(c), tcomm(Teuchos::rcp(new Teuchos::MpiComm<int>(c))), helmholtz("helmholtz", h), poisson("poisson", p), with_helmholtz(with_h) {}
 };
 
-LinearSystems::LinearSystems(MPI_Comm comm, const Teuchos::ParameterList& helmholtz, const Teuchos::ParameterList& poisson)
-    : impl_(std::make_unique<Impl>(comm, helmholtz, poisson)) {}
+LinearSystems::LinearSystems(MPI_Comm comm, const Teuchos::ParameterList& helmholtz, const Teuchos::ParameterList& poisson, bool with_helmholtz)
+    : impl_(std::make_unique<Impl>(comm, helmholtz, poisson, with_helmholtz)) {}
 LinearSystems::~LinearSystems() = default;
 
 void LinearSystems::setPattern(const MatrixPattern& pattern, const ColumnsView& coordinates, const NullSpaceTreatment& null_space) {
@@ -164,6 +177,7 @@ void LinearSystems::setPattern(const MatrixPattern& pattern, const ColumnsView& 
   graph_t::local_graph_device_type local(pattern.entries, pattern.row_map);
   I.graph = Teuchos::rcp(new graph_t(local, I.row_map, I.col_map, I.row_map, I.row_map, I.importer, Teuchos::null));
   for (System* s : {&I.helmholtz, &I.poisson}) {
+    if (s == &I.helmholtz && !I.with_helmholtz) continue;  // explicit viscous term: no Helmholtz matrix
     matrix_t::local_matrix_device_type::values_type values("Isph::LinearSystems::values", pattern.entries.extent(0));
     s->A = Teuchos::rcp(new matrix_t(I.graph, values));
     s->A->fillComplete();

@@ -4,8 +4,10 @@
 /// (I - c L) for all velocity components at once, and the pressure-increment Poisson system -L,
 /// as Tpetra matrices filled in place by Kokkos kernels, solved by Belos (GMRES by default) with
 /// MueLu smoothed aggregation. Tpetra, Belos and MueLu stay behind this interface (one .cpp).
+#include "Choice.hpp"
 #include "MatrixPattern.hpp"
 #include <Teuchos_ParameterList.hpp>
+#include <algorithm>
 #include <memory>
 #include <mpi.h>
 #include <string>
@@ -15,7 +17,25 @@
 namespace Isph {
 
 /// n_owned x columns, the layout Tpetra::MultiVector uses.
-using ColumnsView = Kokkos::View<double**, Kokkos::LayoutLeft, MemSpace>;
+using ColumnsView = MultiColumnView<MemSpace>;
+
+enum class KrylovSolver { GMRES, CG };
+/// What happens to a system's preconditioner while the graph is unchanged.
+enum class PreconditionerReuse { Keep, Refresh, Rebuild };
+
+/// One system's solver settings, read and checked once (systemSettings()).
+struct SystemSettings {
+  KrylovSolver solver = KrylovSolver::GMRES;
+  PreconditionerReuse reuse = PreconditionerReuse::Keep;
+  Teuchos::ParameterList belos, muelu;  ///< passed to the libraries as given
+};
+
+const Choices<KrylovSolver>& krylovSolvers();
+const Choices<PreconditionerReuse>& preconditionerReuses();
+
+/// Reads `p` (solver: GMRES|CG, preconditioner.reuse: keep|refresh|rebuild, Belos, MueLu) of
+/// system `name`; throws std::invalid_argument naming the key `solver.NAME....` and its options.
+SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterList& p);
 
 struct SolveStats {
   int iterations = 0;
@@ -24,6 +44,22 @@ struct SolveStats {
   double setup_seconds = 0.0;  ///< preconditioner build or refresh
   double solve_seconds = 0.0;
   std::string message;  ///< why a solve failed, when a library said so
+};
+
+/// Iterations and seconds of a system's solves, accumulated over a run.
+struct IterationCount {
+  int min = 1 << 30, max = 0;
+  long long sum = 0, count = 0;
+  double setup_s = 0.0, solve_s = 0.0;
+  void add(const SolveStats& s) {
+    min = std::min(min, s.iterations);
+    max = std::max(max, s.iterations);
+    sum += s.iterations;
+    ++count;
+    setup_s += s.setup_seconds;
+    solve_s += s.solve_seconds;
+  }
+  double mean() const { return count ? static_cast<double>(sum) / count : 0.0; }
 };
 
 /// How the Poisson system of a fully periodic box loses its constant null space.
@@ -36,8 +72,9 @@ struct NullSpaceTreatment {
 class LinearSystems {
 public:
   /// `helmholtz` and `poisson` hold, each: solver (GMRES|CG), Belos and MueLu sublists (passed
-  /// to the libraries as given) and preconditioner.reuse (refresh|keep|rebuild).
-  LinearSystems(MPI_Comm comm, const Teuchos::ParameterList& helmholtz, const Teuchos::ParameterList& poisson);
+  /// to the libraries as given) and preconditioner.reuse (refresh|keep|rebuild). Without
+  /// `with_helmholtz` (an explicit viscous term) no Helmholtz matrix is built.
+  LinearSystems(MPI_Comm comm, const Teuchos::ParameterList& helmholtz, const Teuchos::ParameterList& poisson, bool with_helmholtz = true);
   ~LinearSystems();
   LinearSystems(const LinearSystems&) = delete;
   LinearSystems& operator=(const LinearSystems&) = delete;

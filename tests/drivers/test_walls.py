@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""Walled validation scenes against their references (REFERENCES.md sections 3-5).
+"""Walled validation scenes against their references (docs/METHOD.md §3, docs/REFERENCES.md §4-5).
 
 usage: test_walls.py ISPH SCENES_DIR MODE, MODE one of
   channels  poiseuille / couette / slip channel: error < 1% at every sampled time at 40 across,

@@ -173,7 +173,9 @@ TYPED_TEST(WallTest, NeumannRowsKeepConstantsAndHolmesFindsTheFirstLayer) {
   auto hd = IsphTest::toHost(d);
   auto hx = IsphTest::toHost(c.x);
   for (int i = 0; i < c.n_fluid; ++i)
-    if (hx(i, 1) < c.dx) EXPECT_NEAR(hd(i), 0.5 * c.dx, 0.1 * c.dx) << "Holmes distance of the first layer";
+    if (hx(i, 1) < c.dx) {
+      EXPECT_NEAR(hd(i), 0.5 * c.dx, 0.1 * c.dx) << "Holmes distance of the first layer";
+    }
 }
 
 } // namespace

@@ -6,7 +6,7 @@
 #include "DistributedLattice.hpp"
 #include <gtest/gtest.h>
 #include <kernels/WendlandC2.hpp>
-#include <src/AnalyticFlows.hpp>
+#include <references/AnalyticFlows.hpp>
 #include <src/ProjectionSolver.hpp>
 #include <src/WalledLattice.hpp>
 #include <map>
@@ -147,7 +147,7 @@ void walledChannel(bool move) {
   s.dt = 0.005;
   s.skin = 1.0 * dx;
   s.body_force[0] = 8.0;
-  s.advect = move;
+  s.motion = move ? Motion::Lagrangian : Motion::Fixed;
   s.wall_min_distance = 0.25 * dx;
   PhaseTimer timer(projectionPhases());
   ProjectionSolver<2, WendlandC2<2>> solver(MPI_COMM_WORLD, box, WendlandC2<2>(1.5 * dx), s, systemParams(), systemParams(), std::move(P), timer);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-/// \brief Exact solutions of walled flows started from rest (REFERENCES.md section 4), for the
+/// \brief Exact solutions of walled flows started from rest (docs/REFERENCES.md §4), for the
 /// validation scenes' error reports. Walls at y = 0 and y = H; the flow is along x (2D) or z (duct).
 #include <Kokkos_Core.hpp>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \brief Exact solutions of the incompressible Navier-Stokes equations in periodic boxes, for
-/// initial conditions and for every run's error report (REFERENCES.md §4), in a box of side
+/// initial conditions and for every run's error report (docs/REFERENCES.md §4), in a box of side
 /// 2 pi / k (k = 1: the references' [0, 2 pi]^d).
 #include <Kokkos_Core.hpp>
 

@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "FlowDeck.hpp"
+#include <cmath>
+
+namespace Isph {
+
+namespace {
+
+const Choices<bool>& rebuildPolicies() {
+  static const Choices<bool> c{{"skin", false}, {"every_step", true}};
+  return c;
+}
+const Choices<NullSpaceTreatment::Kind>& nullSpaceTreatments() {
+  static const Choices<NullSpaceTreatment::Kind> c{{"shift", NullSpaceTreatment::Kind::Shift}, {"pin", NullSpaceTreatment::Kind::Pin}};
+  return c;
+}
+const Choices<WallDistanceMethod>& wallDistances() {
+  static const Choices<WallDistanceMethod> c{{"normals", WallDistanceMethod::Normals}, {"holmes", WallDistanceMethod::Holmes}};
+  return c;
+}
+const Choices<RobinWalls>& robinTreatments() {
+  static const Choices<RobinWalls> c{{"mirror", RobinWalls::Mirror}, {"boundary_force", RobinWalls::BoundaryForce}};
+  return c;
+}
+
+/// A choice key of the deck (DeckError naming it).
+template <class E> E chosen(const Teuchos::ParameterList& list, const std::string& key, const std::string& path, const Choices<E>& options) {
+  try {
+    return choose(path, list.get<std::string>(key), options);
+  } catch (const std::invalid_argument& e) {
+    throw DeckError(e.what());
+  }
+}
+
+Teuchos::ParameterList solverDefaults(const std::string& solver) {
+  Teuchos::ParameterList p;
+  p.set("solver", solver, describeChoices(krylovSolvers()) + " (CG only for symmetric matrices)");
+  p.sublist("preconditioner").set("reuse", std::string("keep"),
+                                  "while the graph is unchanged: keep (the last hierarchy), refresh (MueLu reuse: type; needs a pattern with no exact zeros, i.e. no skin), or rebuild");
+  Teuchos::ParameterList& b = p.sublist("Belos");
+  b.set("Convergence Tolerance", 1e-10);
+  b.set("Maximum Iterations", 500);
+  b.set("Num Blocks", 100);
+  b.set("Implicit Residual Scaling", std::string("Norm of RHS"));
+  b.set("Explicit Residual Scaling", std::string("Norm of RHS"));
+  Teuchos::ParameterList& m = p.sublist("MueLu");
+  m.set("verbosity", std::string("none"));
+  m.set("multigrid algorithm", std::string("sa"));
+  m.set("coarse: type", std::string("KLU2"));
+  m.set("coarse: max size", 500);
+  m.set("smoother: type", std::string("RELAXATION"));
+  m.sublist("smoother: params").set("relaxation: type", std::string("Symmetric Gauss-Seidel"));
+  m.set("reuse: type", std::string("RP"));
+  return p;
+}
+
+void readSolverKeys(const Teuchos::ParameterList& deck, FlowSettings& s) {
+  const auto& solver = deck.sublist("solver");
+  for (const char* sys : {"helmholtz", "poisson"}) {
+    try {
+      systemSettings(sys, solver.sublist(sys));  // the same check the solvers make
+    } catch (const std::invalid_argument& e) {
+      throw DeckError(e.what());
+    }
+  }
+  const auto& pp = solver.sublist("poisson");
+  s.null_space = chosen(pp, "null_space", "solver.poisson.null_space", nullSpaceTreatments());
+  s.null_space_shift = pp.get<double>("null_space_shift");
+  require(s.null_space_shift > 0.0 && s.null_space_shift < 1e-3, "solver.poisson.null_space_shift must be in (0, 1e-3)");
+}
+
+void readWallKeys(const Teuchos::ParameterList& walls, FlowSettings& s) {
+  s.wall_distance = chosen(walls, "distance", "walls.distance", wallDistances());
+  s.wall_robin = chosen(walls, "robin", "walls.robin", robinTreatments());
+  s.wall_min_distance = walls.get<double>("min_distance");
+  require(s.wall_min_distance > 0.0 && s.wall_min_distance <= 1.0, "walls.min_distance must be in (0, 1] spacings");
+}
+
+BenchmarkSettings readBenchmarkKeys(const Teuchos::ParameterList& b) {
+  BenchmarkSettings s;
+  s.quick = b.get<bool>("quick");
+  s.particles_per_rank = b.get<int>("particles_per_rank");
+  s.warmup_steps = b.get<int>("warmup_steps");
+  s.timed_steps = s.quick ? b.get<int>("quick_timed_steps") : b.get<int>("timed_steps");
+  s.min_timed_s = s.quick ? b.get<double>("quick_min_timed_seconds") : b.get<double>("min_timed_seconds");
+  s.error_threshold = b.get<double>("error_threshold");
+  s.divergence_threshold = b.get<double>("divergence_threshold");
+  require(s.particles_per_rank >= 1000, "benchmark.particles_per_rank must be at least 1000");
+  require(s.warmup_steps >= 1 && s.timed_steps >= 1, "benchmark.warmup_steps and the timed steps must be at least 1");
+  require(s.min_timed_s >= 0.0 && s.error_threshold > 0.0 && s.divergence_threshold > 0.0, "benchmark thresholds must be positive");
+  return s;
+}
+
+} // namespace
+
+const Choices<KernelType>& kernelTypes() {
+  static const Choices<KernelType> c{{"wendland_c2", KernelType::WendlandC2}, {"wendland_c4", KernelType::WendlandC4}};
+  return c;
+}
+
+void flowParameters(Teuchos::ParameterList& p, double viscosity, double time_end, int resolution, const std::string& resolution_doc) {
+  p.set("resolution", resolution, resolution_doc);
+  p.sublist("kernel").set("name", std::string("wendland_c2"), describeChoices(kernelTypes()));
+  p.sublist("kernel").set("h_over_dx", 1.5, "smoothing length h in spacings (support 2h)");
+  p.sublist("neighbors").set("skin", 0.5, "extra search radius, in spacings; the list is rebuilt when a particle has moved skin/2");
+  p.sublist("neighbors").set("rebuild", std::string("skin"), describeChoices(rebuildPolicies()));
+  p.sublist("fluid").set("viscosity", viscosity, "kinematic viscosity nu (length^2/time)");
+  p.sublist("fluid").set("density", 1.0, "density rho (mass/length^d)");
+  p.sublist("time").set("end", time_end, "final time");
+  p.sublist("time").set("dt", 0.0, "time step; 0: from time.cfl");
+  p.sublist("time").set("cfl", 0.25, "dt = cfl dx / U when time.dt is 0 (U: the scene's velocity scale)");
+  p.sublist("time").set("theta", 0.5, "theta of the viscous term: 1/2 Crank-Nicolson, 1 backward Euler, 0 explicit (for comparison)");
+  p.sublist("shifting").set("coefficient", 0.0, "Xu et al. particle shifting coefficient C (0: off; 0.01 to 0.1 typical)");
+  p.sublist("particles").set("move", true,
+                             "true: Lagrangian advection; false: particles stay on their lattice and the advection term joins the implicit velocity rows "
+                             "(steady or slowly varying flows on a fixed cloud, e.g. Stokes flow)");
+  p.sublist("partition").set("imbalance", 1.2, "repartition with Zoltan2 when max/mean particles per rank exceeds this");
+  p.sublist("progress").set("every", 10, "a progress line on stderr every this many steps (0: none)");
+  p.sublist("output").set("every", 0, "HDF5 + XDMF particle output every this many steps (0: none; needs --output)");
+  p.sublist("checkpoint").set("every", 0, "a restartable checkpoint DIR/checkpoint.h5 every this many steps (0: none; needs --output)");
+  p.sublist("checks").set("energy_growth", 2.0, "stop when the kinetic energy exceeds this times its scale (decaying flows: the initial energy; driven flows: U^2/2)");
+  p.sublist("checks").set("neighbor_factor", 4.0, "stop when a particle has this many times the neighbours of a uniform lattice");
+  p.sublist("solver").set("helmholtz", solverDefaults("GMRES"), "Helmholtz predictor: solver, preconditioner.reuse, Belos, MueLu");
+  Teuchos::ParameterList poisson = solverDefaults("GMRES");
+  poisson.set("null_space", std::string("pin"), "constants in the null space (periodic, or walls with Neumann pressure): pin (one row dp = 0) or shift (diagonal += null_space_shift |diagonal|)");
+  poisson.set("null_space_shift", 1e-8, "relative diagonal shift for null_space: shift");
+  p.sublist("solver").set("poisson", poisson, "pressure-increment Poisson: solver, preconditioner.reuse, null_space, Belos, MueLu");
+}
+
+void wallParameters(Teuchos::ParameterList& p) {
+  Teuchos::ParameterList& walls = p.sublist("walls");
+  walls.set("distance", std::string("normals"), "a fluid particle's wall distance: normals (from the wall particles' surface points) or holmes (one-sided kernel sum)");
+  walls.set("min_distance", 0.25, "lower bound of a fluid particle's wall distance in the mirror, in spacings");
+  walls.set("robin", std::string("mirror"), "slip (Robin) walls: mirror (the Robin profile through each pair) or boundary_force (Pan et al.: Neumann mirror plus a volumetric force)");
+  p.sublist("solids", false, "extra solids (obstacles), each a map: type plane|box|circle|cylinder|sphere|spheres_file, its keys, velocity, slip");
+}
+
+void benchmarkParameters(Teuchos::ParameterList& p) {
+  p.remove("resolution");  // the problem size is benchmark.particles_per_rank
+  Teuchos::ParameterList& b = p.sublist("benchmark");
+  b.set("particles_per_rank", 30000, "problem size per rank: the global lattice is round(cbrt(ranks x this)) per side");
+  b.set("warmup_steps", 3, "untimed steps before the timed ones");
+  b.set("timed_steps", 30, "timed steps (official setting)");
+  b.set("min_timed_seconds", 60.0, "the timed steps must last at least this long to be VALID (official)");
+  b.set("quick", false, "true: quick_timed_steps and quick_min_timed_seconds (a VALID-for-testing run)");
+  b.set("quick_timed_steps", 5, "timed steps of the quick setting");
+  b.set("quick_min_timed_seconds", 1.0, "minimum timed duration of the quick setting");
+  b.set("error_threshold", 1e-2, "relative RMS velocity error against the exact ABC solution must be below this");
+  b.set("divergence_threshold", 1e-2, "max |div u| h / |u|max after the projection must be below this");
+}
+
+KernelSettings readKernelKeys(const Teuchos::ParameterList& d) {
+  KernelSettings k;
+  k.kernel = chosen(d.sublist("kernel"), "name", "kernel.name", kernelTypes());
+  k.h_over_dx = d.sublist("kernel").get<double>("h_over_dx");
+  k.skin = d.sublist("neighbors").get<double>("skin");
+  require(k.h_over_dx >= 1.0 && k.h_over_dx <= 4.0, "kernel.h_over_dx must be in [1, 4] spacings");
+  require(k.skin >= 0.0, "neighbors.skin must be >= 0 spacings");
+  return k;
+}
+
+double readPerturbation(const Teuchos::ParameterList& d) {
+  const double chi = d.get<double>("perturbation");
+  require(chi >= 0.0 && chi <= 0.5, "perturbation must be in [0, 0.5] spacings");
+  return chi;
+}
+
+FlowSettings readFlowSettings(const Teuchos::ParameterList& d) {
+  FlowSettings s;
+  if (d.isParameter("resolution")) s.resolution = d.get<int>("resolution");  // bench_3d: from benchmark.particles_per_rank
+  const KernelSettings k = readKernelKeys(d);
+  s.kernel = k.kernel;
+  s.h_over_dx = k.h_over_dx;
+  s.skin = k.skin;
+  s.rebuild_every_step = chosen(d.sublist("neighbors"), "rebuild", "neighbors.rebuild", rebuildPolicies());
+  if (d.sublist("fluid").isParameter("viscosity")) s.viscosity = d.sublist("fluid").get<double>("viscosity");  // cavity_2d: from reynolds
+  s.density = d.sublist("fluid").get<double>("density");
+  if (d.isSublist("walls")) readWallKeys(d.sublist("walls"), s);
+  const auto& time = d.sublist("time");
+  s.time_end = time.get<double>("end");
+  s.dt = time.get<double>("dt");
+  s.cfl = time.get<double>("cfl");
+  s.theta = time.get<double>("theta");
+  s.shifting = d.sublist("shifting").get<double>("coefficient");
+  s.motion = d.sublist("particles").get<bool>("move") ? Motion::Lagrangian : Motion::Fixed;
+  s.imbalance = d.sublist("partition").get<double>("imbalance");
+  s.progress_every = d.sublist("progress").get<int>("every");
+  s.output_every = d.sublist("output").get<int>("every");
+  s.checkpoint_every = d.sublist("checkpoint").get<int>("every");
+  s.energy_growth = d.sublist("checks").get<double>("energy_growth");
+  s.neighbor_factor = d.sublist("checks").get<double>("neighbor_factor");
+  require(s.checkpoint_every >= 0, "checkpoint.every must be >= 0");
+  require(s.energy_growth > 1.0, "checks.energy_growth must be > 1");
+  require(s.neighbor_factor > 1.0, "checks.neighbor_factor must be > 1");
+  require(s.resolution >= 8, "resolution must be at least 8 particles per side, got " + std::to_string(s.resolution));
+  require(s.rebuild_every_step || s.skin > 0.0, "neighbors.rebuild: skin needs neighbors.skin > 0");
+  require(s.viscosity > 0.0, "fluid.viscosity must be > 0");
+  require(s.density > 0.0, "fluid.density must be > 0");
+  require(s.time_end > 0.0, "time.end must be > 0");
+  require(s.dt >= 0.0, "time.dt must be >= 0 (0: from time.cfl)");
+  require(s.dt > 0.0 || s.cfl > 0.0, "time.cfl must be > 0 when time.dt is 0");
+  require(s.theta == 0.0 || (s.theta >= 0.5 && s.theta <= 1.0),
+          "time.theta must be 0 (explicit viscous term) or in [0.5, 1] (1/2: Crank-Nicolson, 1: backward Euler)");
+  require(s.shifting >= 0.0 && s.shifting <= 0.5, "shifting.coefficient must be in [0, 0.5]");
+  require(s.imbalance >= 1.0, "partition.imbalance must be >= 1");
+  require(s.progress_every >= 0 && s.output_every >= 0, "progress.every and output.every must be >= 0");
+  readSolverKeys(d, s);
+  if (d.isSublist("benchmark")) s.benchmark = readBenchmarkKeys(d.sublist("benchmark"));
+  return s;
+}
+
+void requirePeriodicRoom(double h_over_dx, double skin, int axis, double spacings) {
+  const double needed = 2.0 * (2.0 * h_over_dx + skin);
+  require(spacings >= needed, "the periodic length along direction " + std::to_string(axis) + " holds " + std::to_string(spacings) +
+                                  " spacings: the kernel support plus skin must not exceed half the periodic box, so it needs at least two kernel supports plus skin (" +
+                                  std::to_string(needed) + "); raise the length or the resolution");
+}
+
+} // namespace Isph

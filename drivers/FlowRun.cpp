@@ -1,0 +1,302 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// runFlowCase(): any flow case through the projection solver, set up -> step loop -> report.
+// The only translation unit that instantiates the solver: once per dimension and kernel.
+#include "FlowCase.hpp"
+#include "FlowReport.hpp"
+#include "ReportFiles.hpp"
+#include <src/Checkpoint.hpp>
+#include <src/ParticleOutput.hpp>
+#include <src/ProjectionSolver.hpp>
+#include <cmath>
+#include <cstdio>
+
+namespace Isph {
+
+namespace {
+
+/// The run's time step and step count: the steps land exactly on time.end (a benchmark runs
+/// its warm-up and timed steps at the wanted step).
+struct StepPlan {
+  double dt;
+  int steps;
+};
+
+StepPlan stepPlan(const FlowSettings& s, double dx, double speed) {
+  const double dt_wanted = s.dt > 0.0 ? s.dt : s.cfl * dx / speed;
+  if (s.benchmark) return {dt_wanted, s.benchmark->warmup_steps + s.benchmark->timed_steps};
+  const int steps = std::max(1, static_cast<int>(std::ceil(s.time_end / dt_wanted - 1e-9)));
+  return {s.time_end / steps, steps};
+}
+
+template <int Dim> ProjectionSettings projectionSettings(const FlowSettings& s, const FlowCase<Dim>& c, double dt, double dx) {
+  ProjectionSettings ps;
+  ps.dt = dt;
+  ps.theta = s.theta;
+  ps.viscosity = s.viscosity;
+  ps.density = s.density;
+  ps.skin = s.skin * dx;
+  ps.rebuild_every_step = s.rebuild_every_step;
+  ps.imbalance_threshold = s.imbalance;
+  ps.shifting = s.shifting;
+  ps.motion = s.motion;
+  ps.speed = c.speed;
+  ps.neighbor_factor = s.neighbor_factor;
+  ps.singular_poisson = true;  // periodic, or walls with homogeneous Neumann: constants are in the null space
+  ps.null_space = s.null_space;
+  ps.null_space_shift = s.null_space_shift;
+  for (int d = 0; d < 3; ++d) ps.body_force[d] = c.body_force[d];
+  ps.wall_distance = s.wall_distance;
+  ps.wall_min_distance = s.wall_min_distance * dx;
+  ps.wall_robin = s.wall_robin;
+  return ps;
+}
+
+/// The particles the run starts from: the case's initial state, or the checkpoint's (then
+/// `restart` and the initial energy `ke_initial` come from it too).
+template <int Dim>
+Particles<Dim> startingParticles(MPI_Comm comm, const RunOptions& options, const StepPlan& plan, FlowCase<Dim>& c, RestartPoint& restart,
+                                 double& ke_initial) {
+  if (options.restart.empty()) {
+    Particles<Dim> P = c.geometry->particles(comm);
+    c.reference->initialize(P);
+    return P;
+  }
+  CheckpointData data;
+  CheckpointHeader h;
+  try {
+    h = readCheckpointFile(comm, options.restart, data);
+  } catch (const std::exception& e) {
+    throw DeckError(std::string("--restart: ") + e.what());
+  }
+  require(h.dimension == Dim, "--restart: the checkpoint is " + std::to_string(h.dimension) + "D, the scene " + std::to_string(Dim) + "D");
+  require(std::abs(h.dt - plan.dt) <= 1e-14 * plan.dt, "--restart: the checkpoint's time step " + std::to_string(h.dt) + " differs from the deck's " +
+                                                           std::to_string(plan.dt) + " (same time.end, time.dt/time.cfl and resolution needed)");
+  require(h.step < plan.steps, "--restart: the checkpoint is at step " + std::to_string(h.step) + ", the run has " + std::to_string(plan.steps));
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  restart.step = h.step;
+  restart.time = h.time;
+  restart.boxes = h.boxes;
+  ke_initial = h.kinetic_energy_initial;
+  return particlesFromCheckpoint<Dim>(data, rank);
+}
+
+/// After every step: the fluid's kinetic energy finite and below checks.energy_growth times the
+/// case's scale, and whether it has decayed monotonically.
+class EnergyWatch {
+public:
+  EnergyWatch(double ke_now, double ke_initial, double growth, double scale, std::string scale_name)
+      : initial_(ke_initial), previous_(ke_now), growth_(growth), scale_(scale), scale_name_(std::move(scale_name)) {}
+  /// False (and failure() says why) if step n left the energy non-finite or too large.
+  template <int Dim> bool check(MPI_Comm comm, const Particles<Dim>& P, int n) {
+    const auto [ke, ok] = fluidHealth(comm, P);  // mean kinetic energy per unit mass
+    finite_ = ok;
+    monotone_ = monotone_ && ke <= previous_ * (1.0 + 1e-12);
+    previous_ = ke;
+    if (!finite_) failure_ = "step " + std::to_string(n) + ", phase diagnostics: non-finite kinetic energy or pressure";
+    else if (ke > growth_ * scale_)
+      failure_ = "step " + std::to_string(n) + ", phase diagnostics: kinetic energy grew to " + std::to_string(ke / scale_) + " times " + scale_name_ +
+                 " (checks.energy_growth = " + std::to_string(growth_) + ")";
+    return failure_.empty();
+  }
+  double initial() const { return initial_; }
+  bool finite() const { return finite_; }
+  bool monotone() const { return monotone_; }
+  const std::string& failure() const { return failure_; }
+
+private:
+  double initial_, previous_, growth_, scale_;
+  std::string scale_name_, failure_;
+  bool finite_ = true, monotone_ = true;
+};
+
+/// The solver's state as a checkpoint DIR/name; `back` steps undone (a completed bad step).
+template <int Dim, class Solver> void writeCheckpoint(MPI_Comm comm, const std::string& path, Solver& solver, double dt, double ke_initial, int back) {
+  CheckpointHeader h;
+  h.dimension = Dim;
+  h.step = solver.steps() - back;
+  h.time = solver.time() - back * dt;
+  h.dt = dt;
+  h.kinetic_energy_initial = ke_initial;
+  h.boxes = solver.partitionBoxes();
+  writeCheckpointFile(comm, path, h, checkpointData(solver.particles()));
+}
+
+template <class Solver> void progressLine(const std::string& scene, int n, int steps, double elapsed, const Solver& solver) {
+  std::fprintf(stderr, "isph %s: step %d/%d t=%.4g elapsed %.1fs ETA %.1fs | helmholtz %d it, poisson %d it\n", scene.c_str(), n, steps, solver.time(),
+               elapsed, elapsed / n * (steps - n), solver.helmholtzIterations().max, solver.poissonIterations().max);
+}
+
+/// Wall times of a run: its start, the step loop, the timed steps and the warm-up (benchmark).
+struct RunTimes {
+  double start, loop_s, timed_s, warmup_s;
+};
+
+/// What the finished run reports, gathered over ranks.
+template <int Dim, class Solver>
+RunSummary summarize(MPI_Comm comm, const std::string& scene, const FlowSettings& s, const FlowCase<Dim>& c, Solver& solver, const PhaseTimer& timer,
+                     const EnergyWatch& energy, const StepPlan& plan, const RunTimes& times) {
+  RunSummary sum;
+  sum.scene = scene;
+  sum.dimension = Dim;
+  MPI_Comm_size(comm, &sum.ranks);
+  std::tie(sum.particles, sum.fluid_particles) = solver.globalCounts();
+  sum.resolution = s.resolution;
+  sum.steps = solver.steps();
+  sum.dt = plan.dt;
+  const double h = solver.discretization().kernel().h, dx = c.geometry->spacing();
+  sum.dt_explicit = 0.125 * h * h / s.viscosity;
+  sum.cfl = plan.dt * c.speed / dx;
+  sum.time_end = solver.time();
+  sum.reynolds = c.reynolds;
+  sum.length = c.geometry->length();
+  sum.ke_initial = energy.initial();
+  sum.ke_final = fluidHealth(comm, solver.particles()).first;
+  sum.decaying = c.energy == EnergyKind::Decaying;
+  sum.ke_monotone = energy.monotone();
+  sum.divergence = solver.divergenceAfterProjection();
+  sum.phase_names = timer.names();
+  sum.phases = timer.reduce(comm);
+  sum.helmholtz = solver.helmholtzIterations();
+  sum.poisson = solver.poissonIterations();
+  sum.rebuilds = solver.rebuilds();
+  sum.repartitions = solver.repartitions();
+  sum.converged = !solver.failed() && energy.failure().empty();
+  sum.finite = energy.finite();
+  sum.complete = solver.steps() == plan.steps;
+  sum.failure = solver.failed() ? solver.failure() : energy.failure();
+  sum.loop_s = times.loop_s;
+  sum.total_s = MPI_Wtime() - times.start;
+  return sum;
+}
+
+/// The benchmark's figures beyond the summary (one more Poisson solve: the reproducibility check).
+template <class Solver> BenchmarkFigures benchmarkFigures(Solver& solver, const RunTimes& times, const FlowErrors& err) {
+  BenchmarkFigures f;
+  f.timed_s = times.timed_s;
+  f.warmup_s = times.warmup_s;
+  f.setup_s = MPI_Wtime() - times.start - times.timed_s - times.warmup_s;
+  f.velocity_rms_relative = err.velocity_rms_relative;
+  f.pairs = static_cast<double>(solver.globalPairs());
+  f.helmholtz_levels = solver.helmholtzLevels();
+  f.poisson_levels = solver.poissonLevels();
+  std::tie(f.reproduce_difference, f.reproduce_same_iterations) = solver.reproducePoisson();
+  f.solves_converged = !solver.failed();
+  f.solver_failure = solver.failure();
+  return f;
+}
+
+/// The report: the summary, the case's error section, the benchmark section; published by
+/// rank 0. Returns the exit code.
+template <int Dim, class Solver>
+int reportRun(MPI_Comm comm, const std::string& scene, const FlowSettings& s, const Teuchos::ParameterList& deck, const RunOptions& options,
+              FlowCase<Dim>& c, Solver& solver, const PhaseTimer& timer, const EnergyWatch& energy, const StepPlan& plan, const RunTimes& times) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const FlowErrors err = c.reference->errors(comm, solver.particles(), solver.time());
+  const RunSummary sum = summarize(comm, scene, s, c, solver, timer, energy, plan, times);
+  YamlNode report;
+  YamlNode& r = report["isph"];
+  reportHeader(r, sum);
+  YamlNode& e = r["error"];
+  e["velocity_rms"] = err.velocity_rms;
+  e["velocity_max"] = err.velocity_max;
+  e["pressure_rms"] = err.pressure_rms;
+  e["velocity_rms_relative"] = err.velocity_rms_relative;
+  e["reference"] = c.reference->describe();
+  c.geometry->report(e);
+  c.reference->report(e, comm, solver.particles(), solver.time());
+  reportBody(r, sum, !s.benchmark);
+  bool valid = sum.valid();
+  if (s.benchmark) valid = benchmarkSection(comm, r, *s.benchmark, sum, benchmarkFigures(solver, times, err)) && valid;
+  r["valid"] = valid;
+  if (!sum.valid()) r["failure"] = sum.converged ? (sum.finite ? "run stopped early" : "non-finite fields") : sum.failure;
+  if (rank == 0) {
+    if (!sum.valid()) std::fprintf(stderr, "isph %s: FAILED: %s\n", scene.c_str(), sum.converged ? "non-finite fields" : sum.failure.c_str());
+    std::fprintf(stderr, "isph %s: %lld particles, %d steps, velocity error %.3e (relative %.3e), %.2f s\n", scene.c_str(), sum.particles, sum.steps,
+                 err.velocity_rms, err.velocity_rms_relative, sum.total_s);
+    if (s.benchmark)
+      std::fprintf(stderr, "isph %s: FOM %.4g particle-steps/s over %d timed steps (%.2f s): %s\n", scene.c_str(),
+                   static_cast<double>(sum.particles) * s.benchmark->timed_steps / times.timed_s, s.benchmark->timed_steps, times.timed_s, valid ? "VALID" : "INVALID");
+    publishReport(options, report, deck);
+  }
+  return valid ? 0 : 1;
+}
+
+template <int Dim, class Kernel>
+int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, const Teuchos::ParameterList& deck, const RunOptions& options, FlowCase<Dim>& c) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const double t_start = MPI_Wtime();
+  // set up: the time steps, the particles (initial or restarted), the solver, the output
+  const double dx = c.geometry->spacing();
+  const StepPlan plan = stepPlan(s, dx, c.speed);
+  std::vector<std::string> phase_names = projectionPhases();
+  phase_names.push_back("checkpoint");
+  PhaseTimer timer(phase_names);
+  require(s.checkpoint_every == 0 || !options.output_dir.empty(), "checkpoint.every > 0 needs --output DIR");
+  require(s.output_every == 0 || !options.output_dir.empty(), "output.every > 0 needs --output DIR");
+  if (!options.output_dir.empty()) makeOutputDirectory(comm, options.output_dir);
+  RestartPoint restart;
+  double ke_restart = 0.0;
+  Particles<Dim> P = startingParticles(comm, options, plan, c, restart, ke_restart);
+  const Teuchos::ParameterList& sol = deck.sublist("solver");
+  const Kernel w(s.h_over_dx * dx);
+  ProjectionSolver<Dim, Kernel> solver(comm, c.geometry->box(), w, projectionSettings(s, c, plan.dt, dx), sol.sublist("helmholtz"), sol.sublist("poisson"),
+                                       std::move(P), timer, restart);
+  std::unique_ptr<ParticleOutput<Dim>> output;
+  if (s.output_every > 0) {
+    output = std::make_unique<ParticleOutput<Dim>>(comm, options.output_dir);
+    auto t = timer.time("output");
+    output->write(solver.particles(), 0, 0.0);
+  }
+  const double ke_now = fluidHealth(comm, solver.particles()).first;
+  const double ke_initial = options.restart.empty() ? ke_now : ke_restart;
+  EnergyWatch energy(ke_now, ke_initial, s.energy_growth, c.energyScale(ke_initial), c.energyScaleName());
+
+  // the step loop: step, check, observe, checkpoint, output, progress
+  const double loop_start = MPI_Wtime();
+  double timed_start = loop_start, warmup_s = 0.0;
+  for (int n = solver.steps() + 1; n <= plan.steps && !solver.failed(); ++n) {
+    if (s.benchmark && n == s.benchmark->warmup_steps + 1) {  // the figure of merit counts the timed steps only
+      warmup_s = MPI_Wtime() - loop_start;
+      timer.reset();
+      timed_start = MPI_Wtime();
+    }
+    solver.step();
+    {
+      auto t = timer.time("diagnostics");
+      if (energy.check(comm, solver.particles(), n)) c.reference->observe(comm, solver.particles(), solver.time());
+    }
+    if (!energy.failure().empty()) break;
+    if (s.checkpoint_every > 0 && !solver.failed() && (n % s.checkpoint_every == 0 || n == plan.steps)) {
+      auto t = timer.time("checkpoint");
+      writeCheckpoint<Dim>(comm, options.output_dir + "/checkpoint.h5", solver, plan.dt, ke_initial, 0);
+      solver.requestRebuild();  // a run restarted from here starts with a rebuild: so does this one
+    }
+    if (output && (n % s.output_every == 0 || n == plan.steps)) {
+      auto t = timer.time("output");
+      output->write(solver.particles(), n, solver.time());
+    }
+    if (rank == 0 && s.progress_every > 0 && (n % s.progress_every == 0 || n == plan.steps)) progressLine(scene, n, plan.steps, MPI_Wtime() - loop_start, solver);
+  }
+  const double loop_s = MPI_Wtime() - loop_start, timed_s = MPI_Wtime() - timed_start;
+  if ((solver.failed() || !energy.failure().empty()) && !options.output_dir.empty()) {  // the last good state, for a look or a restart
+    solver.restoreStepStart();
+    writeCheckpoint<Dim>(comm, options.output_dir + "/last_good.h5", solver, plan.dt, ke_initial, solver.failed() ? 0 : 1);
+  }
+
+  return reportRun(comm, scene, s, deck, options, c, solver, timer, energy, plan, {t_start, loop_s, timed_s, warmup_s});
+}
+
+} // namespace
+
+template <int Dim>
+int runFlowCase(MPI_Comm comm, const std::string& scene, const FlowSettings& s, const Teuchos::ParameterList& deck, const RunOptions& options, FlowCase<Dim>& c) {
+  return withKernel<Dim>(s.kernel, [&](auto kernel) { return runFlow<Dim, typename decltype(kernel)::type>(comm, scene, s, deck, options, c); });
+}
+
+template int runFlowCase<2>(MPI_Comm, const std::string&, const FlowSettings&, const Teuchos::ParameterList&, const RunOptions&, FlowCase<2>&);
+template int runFlowCase<3>(MPI_Comm, const std::string&, const FlowSettings&, const Teuchos::ParameterList&, const RunOptions&, FlowCase<3>&);
+
+} // namespace Isph

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \brief The step's health checks over all ranks (the local reductions are kernels/FieldChecks.hpp).
+/// Each returns what went wrong, "" when nothing did, and the same on every rank.
+#include "Particles.hpp"
+#include <kernels/FieldChecks.hpp>
+#include <kernels/NeighborList.hpp>
+#include <cmath>
+#include <mpi.h>
+#include <string>
+
+namespace Isph {
+
+/// NaN or Inf in the owned rows 0 ... n - 1 of v (n x columns).
+template <class View> std::string nonFiniteCheck(MPI_Comm comm, int n, const View& v, const std::string& what) {
+  long long bad = countNonFinite(ExecSpace(), n, v);
+  MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  return bad > 0 ? "non-finite values in " + what + " at " + std::to_string(bad) + " particles" : "";
+}
+
+/// Positions finite, none further than half a box from where the step began (a blown-up step),
+/// nor outside the box along a non-periodic direction.
+template <int Dim>
+std::string escapeCheck(MPI_Comm comm, int n, const Box<Dim>& box, const PointView<Dim, MemSpace>& x, const PointView<Dim, MemSpace>& x_old) {
+  long long bad = countEscaped(ExecSpace(), n, box, ConstPointView<Dim, MemSpace>(x), ConstPointView<Dim, MemSpace>(x_old));
+  MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  return bad > 0 ? std::to_string(bad) + " particles left the domain or moved more than half a box in one step (non-finite or blown-up velocity)" : "";
+}
+
+/// At a rebuild: the fullest neighbourhood against what a uniform lattice would have in a ball
+/// of radius `cutoff` (more than `factor` times as many: particles clustering).
+template <int Dim>
+std::string neighborCheck(MPI_Comm comm, const NeighborList<MemSpace>& list, int n_owned, const Box<Dim>& box, double cutoff, double factor) {
+  unsigned long long m = maxRowLength(ExecSpace(), n_owned, list.offset);
+  MPI_Allreduce(MPI_IN_PLACE, &m, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, comm);
+  long long n = n_owned, total = 0;
+  MPI_Allreduce(&n, &total, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  double volume = 1.0;
+  for (int d = 0; d < Dim; ++d) volume *= box.length(d);
+  const double rc = cutoff, ball = Dim == 2 ? M_PI * rc * rc : 4.0 / 3.0 * M_PI * rc * rc * rc;
+  const double expected = ball * static_cast<double>(total) / volume;
+  if (m > factor * expected + 1)
+    return "a particle has " + std::to_string(m) + " neighbours, " + std::to_string(static_cast<double>(m) / expected) + " times the expected " +
+           std::to_string(static_cast<int>(expected)) + " (particles clustering)";
+  return "";
+}
+
+/// max |u| over the owned rows of all ranks.
+template <int Dim> double maxSpeed(MPI_Comm comm, int n, const PointView<Dim, MemSpace>& u) {
+  double m = maxSquaredNorm(ExecSpace(), n, ConstPointView<Dim, MemSpace>(u));
+  MPI_Allreduce(MPI_IN_PLACE, &m, 1, MPI_DOUBLE, MPI_MAX, comm);
+  return std::sqrt(m);
+}
+
+} // namespace Isph
