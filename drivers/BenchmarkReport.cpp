@@ -15,7 +15,7 @@ namespace {
 void bandwidthModel(YamlNode& b, const RunSummary& s, const BenchmarkFigures& f, double n, int timed_steps, double stream) {
   const double dim = 3.0;
   const double pair_pass = f.pairs * (4.0 + 8.0 + 8.0 * dim) + n * 8.0;  // index, volume, position per pair; offsets
-  const double spmv = f.pairs * (8.0 + 4.0) + n * (8.0 + 8.0 + 8.0);      // values, columns; row map, x, y
+  const double spmv = f.pairs * (8.0 + 4.0) + n * (8.0 + 8.0 + 8.0);     // values, columns; row map, x, y
   // one V-cycle: symmetric Gauss-Seidel before and after (4 passes over A) and the residual
   // (1 SpMV) on every level but the coarsest (a direct solve); transfers are not counted
   auto vcycle = [](const std::vector<std::pair<double, double>>& lv) {
@@ -51,7 +51,7 @@ void bandwidthModel(YamlNode& b, const RunSummary& s, const BenchmarkFigures& f,
   }
 }
 
-} // namespace
+}  // namespace
 
 bool benchmarkSection(MPI_Comm comm, YamlNode& r, const BenchmarkSettings& bs, const RunSummary& s, const BenchmarkFigures& f) {
   YamlNode& b = r["benchmark"];
@@ -113,4 +113,4 @@ bool benchmarkSection(MPI_Comm comm, YamlNode& r, const BenchmarkSettings& bs, c
   return valid;
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -73,4 +73,4 @@ template <int Dim>
 int runFlowCase(MPI_Comm comm, const std::string& scene, const FlowSettings& settings, const Teuchos::ParameterList& deck, const RunOptions& options,
                 FlowCase<Dim>& flow);
 
-} // namespace Isph
+}  // namespace Isph

@@ -35,8 +35,10 @@ template <class E> E chosen(const Teuchos::ParameterList& list, const std::strin
 Teuchos::ParameterList solverDefaults(const std::string& solver) {
   Teuchos::ParameterList p;
   p.set("solver", solver, describeChoices(krylovSolvers()) + " (CG only for symmetric matrices)");
-  p.sublist("preconditioner").set("reuse", std::string("keep"),
-                                  "while the graph is unchanged: keep (the last hierarchy), refresh (MueLu reuse: type; needs a pattern with no exact zeros, i.e. no skin), or rebuild");
+  p.sublist("preconditioner")
+      .set(
+          "reuse", std::string("keep"),
+          "while the graph is unchanged: keep (the last hierarchy), refresh (MueLu reuse: type; needs a pattern with no exact zeros, i.e. no skin), or rebuild");
   Teuchos::ParameterList& b = p.sublist("Belos");
   b.set("Convergence Tolerance", 1e-10);
   b.set("Maximum Iterations", 500);
@@ -91,7 +93,7 @@ BenchmarkSettings readBenchmarkKeys(const Teuchos::ParameterList& b) {
   return s;
 }
 
-} // namespace
+}  // namespace
 
 const Choices<KernelType>& kernelTypes() {
   static const Choices<KernelType> c{{"wendland_c2", KernelType::WendlandC2}, {"wendland_c4", KernelType::WendlandC4}};
@@ -111,27 +113,33 @@ void flowParameters(Teuchos::ParameterList& p, double viscosity, double time_end
   p.sublist("time").set("cfl", 0.25, "dt = cfl dx / U when time.dt is 0 (U: the scene's velocity scale)");
   p.sublist("time").set("theta", 0.5, "theta of the viscous term: 1/2 Crank-Nicolson, 1 backward Euler, 0 explicit (for comparison)");
   p.sublist("shifting").set("coefficient", 0.0, "Xu et al. particle shifting coefficient C (0: off; 0.01 to 0.1 typical)");
-  p.sublist("particles").set("move", true,
-                             "true: Lagrangian advection; false: particles stay on their lattice and the advection term joins the implicit velocity rows "
-                             "(steady or slowly varying flows on a fixed cloud, e.g. Stokes flow)");
+  p.sublist("particles")
+      .set("move", true,
+           "true: Lagrangian advection; false: particles stay on their lattice and the advection term joins the implicit velocity rows "
+           "(steady or slowly varying flows on a fixed cloud, e.g. Stokes flow)");
   p.sublist("partition").set("imbalance", 1.2, "repartition with Zoltan2 when max/mean particles per rank exceeds this");
   p.sublist("progress").set("every", 10, "a progress line on stderr every this many steps (0: none)");
   p.sublist("output").set("every", 0, "HDF5 + XDMF particle output every this many steps (0: none; needs --output)");
   p.sublist("checkpoint").set("every", 0, "a restartable checkpoint DIR/checkpoint.h5 every this many steps (0: none; needs --output)");
-  p.sublist("checks").set("energy_growth", 2.0, "stop when the kinetic energy exceeds this times its scale (decaying flows: the initial energy; driven flows: U^2/2)");
+  p.sublist("checks").set("energy_growth", 2.0,
+                          "stop when the kinetic energy exceeds this times its scale (decaying flows: the initial energy; driven flows: U^2/2)");
   p.sublist("checks").set("neighbor_factor", 4.0, "stop when a particle has this many times the neighbours of a uniform lattice");
   p.sublist("solver").set("helmholtz", solverDefaults("GMRES"), "Helmholtz predictor: solver, preconditioner.reuse, Belos, MueLu");
   Teuchos::ParameterList poisson = solverDefaults("GMRES");
-  poisson.set("null_space", std::string("pin"), "constants in the null space (periodic, or walls with Neumann pressure): pin (one row dp = 0) or shift (diagonal += null_space_shift |diagonal|)");
+  poisson.set(
+      "null_space", std::string("pin"),
+      "constants in the null space (periodic, or walls with Neumann pressure): pin (one row dp = 0) or shift (diagonal += null_space_shift |diagonal|)");
   poisson.set("null_space_shift", 1e-8, "relative diagonal shift for null_space: shift");
   p.sublist("solver").set("poisson", poisson, "pressure-increment Poisson: solver, preconditioner.reuse, null_space, Belos, MueLu");
 }
 
 void wallParameters(Teuchos::ParameterList& p) {
   Teuchos::ParameterList& walls = p.sublist("walls");
-  walls.set("distance", std::string("normals"), "a fluid particle's wall distance: normals (from the wall particles' surface points) or holmes (one-sided kernel sum)");
+  walls.set("distance", std::string("normals"),
+            "a fluid particle's wall distance: normals (from the wall particles' surface points) or holmes (one-sided kernel sum)");
   walls.set("min_distance", 0.25, "lower bound of a fluid particle's wall distance in the mirror, in spacings");
-  walls.set("robin", std::string("mirror"), "slip (Robin) walls: mirror (the Robin profile through each pair) or boundary_force (Pan et al.: Neumann mirror plus a volumetric force)");
+  walls.set("robin", std::string("mirror"),
+            "slip (Robin) walls: mirror (the Robin profile through each pair) or boundary_force (Pan et al.: Neumann mirror plus a volumetric force)");
   p.sublist("solids", false, "extra solids (obstacles), each a map: type plane|box|circle|cylinder|sphere|spheres_file, its keys, velocity, slip");
 }
 
@@ -211,9 +219,10 @@ FlowSettings readFlowSettings(const Teuchos::ParameterList& d) {
 
 void requirePeriodicRoom(double h_over_dx, double skin, int axis, double spacings) {
   const double needed = 2.0 * (2.0 * h_over_dx + skin);
-  require(spacings >= needed, "the periodic length along direction " + std::to_string(axis) + " holds " + std::to_string(spacings) +
-                                  " spacings: the kernel support plus skin must not exceed half the periodic box, so it needs at least two kernel supports plus skin (" +
-                                  std::to_string(needed) + "); raise the length or the resolution");
+  require(spacings >= needed,
+          "the periodic length along direction " + std::to_string(axis) + " holds " + std::to_string(spacings) +
+              " spacings: the kernel support plus skin must not exceed half the periodic box, so it needs at least two kernel supports plus skin (" +
+              std::to_string(needed) + "); raise the length or the resolution");
 }
 
-} // namespace Isph
+}  // namespace Isph

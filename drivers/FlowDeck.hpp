@@ -71,4 +71,4 @@ inline void require(bool ok, const std::string& message) {
   if (!ok) throw DeckError(message);
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -63,4 +63,4 @@ void reportBody(YamlNode& r, const RunSummary& s, bool fom) {
   r["checks"]["all_steps_run"] = s.complete ? "PASSED" : "FAILED";
 }
 
-} // namespace Isph
+}  // namespace Isph

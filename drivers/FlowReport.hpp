@@ -33,7 +33,7 @@ struct RunSummary {
 /// The benchmark's measured figures besides the RunSummary.
 struct BenchmarkFigures {
   double timed_s = 0.0, warmup_s = 0.0, setup_s = 0.0, velocity_rms_relative = 0.0;
-  double pairs = 0.0;  ///< neighbour pairs of the owned rows, all ranks
+  double pairs = 0.0;                                                       ///< neighbour pairs of the owned rows, all ranks
   std::vector<std::pair<double, double>> helmholtz_levels, poisson_levels;  ///< rows, nonzeros per level
   double reproduce_difference = 0.0;
   bool reproduce_same_iterations = true;
@@ -51,4 +51,4 @@ void reportBody(YamlNode& r, const RunSummary& s, bool fom);
 /// The benchmark section; returns whether every check passed. Collective (memory, STREAM).
 bool benchmarkSection(MPI_Comm comm, YamlNode& r, const BenchmarkSettings& b, const RunSummary& s, const BenchmarkFigures& f);
 
-} // namespace Isph
+}  // namespace Isph

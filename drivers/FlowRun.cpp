@@ -54,8 +54,7 @@ template <int Dim> ProjectionSettings projectionSettings(const FlowSettings& s, 
 /// The particles the run starts from: the case's initial state, or the checkpoint's (then
 /// `restart` and the initial energy `ke_initial` come from it too).
 template <int Dim>
-Particles<Dim> startingParticles(MPI_Comm comm, const RunOptions& options, const StepPlan& plan, FlowCase<Dim>& c, RestartPoint& restart,
-                                 double& ke_initial) {
+Particles<Dim> startingParticles(MPI_Comm comm, const RunOptions& options, const StepPlan& plan, FlowCase<Dim>& c, RestartPoint& restart, double& ke_initial) {
   if (options.restart.empty()) {
     Particles<Dim> P = c.geometry->particles(comm);
     c.reference->initialize(P);
@@ -93,7 +92,8 @@ public:
     finite_ = ok;
     monotone_ = monotone_ && ke <= previous_ * (1.0 + 1e-12);
     previous_ = ke;
-    if (!finite_) failure_ = "step " + std::to_string(n) + ", phase diagnostics: non-finite kinetic energy or pressure";
+    if (!finite_)
+      failure_ = "step " + std::to_string(n) + ", phase diagnostics: non-finite kinetic energy or pressure";
     else if (ke > growth_ * scale_)
       failure_ = "step " + std::to_string(n) + ", phase diagnostics: kinetic energy grew to " + std::to_string(ke / scale_) + " times " + scale_name_ +
                  " (checks.energy_growth = " + std::to_string(growth_) + ")";
@@ -123,8 +123,8 @@ template <int Dim, class Solver> void writeCheckpoint(MPI_Comm comm, const std::
 }
 
 template <class Solver> void progressLine(const std::string& scene, int n, int steps, double elapsed, const Solver& solver) {
-  std::fprintf(stderr, "isph %s: step %d/%d t=%.4g elapsed %.1fs ETA %.1fs | helmholtz %d it, poisson %d it\n", scene.c_str(), n, steps, solver.time(),
-               elapsed, elapsed / n * (steps - n), solver.helmholtzIterations().max, solver.poissonIterations().max);
+  std::fprintf(stderr, "isph %s: step %d/%d t=%.4g elapsed %.1fs ETA %.1fs | helmholtz %d it, poisson %d it\n", scene.c_str(), n, steps, solver.time(), elapsed,
+               elapsed / n * (steps - n), solver.helmholtzIterations().max, solver.poissonIterations().max);
 }
 
 /// Wall times of a run: its start, the step loop, the timed steps and the warm-up (benchmark).
@@ -189,8 +189,8 @@ template <class Solver> BenchmarkFigures benchmarkFigures(Solver& solver, const 
 /// The report: the summary, the case's error section, the benchmark section; published by
 /// rank 0. Returns the exit code.
 template <int Dim, class Solver>
-int reportRun(MPI_Comm comm, const std::string& scene, const FlowSettings& s, const Teuchos::ParameterList& deck, const RunOptions& options,
-              FlowCase<Dim>& c, Solver& solver, const PhaseTimer& timer, const EnergyWatch& energy, const StepPlan& plan, const RunTimes& times) {
+int reportRun(MPI_Comm comm, const std::string& scene, const FlowSettings& s, const Teuchos::ParameterList& deck, const RunOptions& options, FlowCase<Dim>& c,
+              Solver& solver, const PhaseTimer& timer, const EnergyWatch& energy, const StepPlan& plan, const RunTimes& times) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   const FlowErrors err = c.reference->errors(comm, solver.particles(), solver.time());
@@ -217,7 +217,8 @@ int reportRun(MPI_Comm comm, const std::string& scene, const FlowSettings& s, co
                  err.velocity_rms, err.velocity_rms_relative, sum.total_s);
     if (s.benchmark)
       std::fprintf(stderr, "isph %s: FOM %.4g particle-steps/s over %d timed steps (%.2f s): %s\n", scene.c_str(),
-                   static_cast<double>(sum.particles) * s.benchmark->timed_steps / times.timed_s, s.benchmark->timed_steps, times.timed_s, valid ? "VALID" : "INVALID");
+                   static_cast<double>(sum.particles) * s.benchmark->timed_steps / times.timed_s, s.benchmark->timed_steps, times.timed_s,
+                   valid ? "VALID" : "INVALID");
     publishReport(options, report, deck);
   }
   return valid ? 0 : 1;
@@ -278,7 +279,8 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
       auto t = timer.time("output");
       output->write(solver.particles(), n, solver.time());
     }
-    if (rank == 0 && s.progress_every > 0 && (n % s.progress_every == 0 || n == plan.steps)) progressLine(scene, n, plan.steps, MPI_Wtime() - loop_start, solver);
+    if (rank == 0 && s.progress_every > 0 && (n % s.progress_every == 0 || n == plan.steps))
+      progressLine(scene, n, plan.steps, MPI_Wtime() - loop_start, solver);
   }
   const double loop_s = MPI_Wtime() - loop_start, timed_s = MPI_Wtime() - timed_start;
   if ((solver.failed() || !energy.failure().empty()) && !options.output_dir.empty()) {  // the last good state, for a look or a restart
@@ -289,14 +291,15 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
   return reportRun(comm, scene, s, deck, options, c, solver, timer, energy, plan, {t_start, loop_s, timed_s, warmup_s});
 }
 
-} // namespace
+}  // namespace
 
 template <int Dim>
-int runFlowCase(MPI_Comm comm, const std::string& scene, const FlowSettings& s, const Teuchos::ParameterList& deck, const RunOptions& options, FlowCase<Dim>& c) {
+int runFlowCase(MPI_Comm comm, const std::string& scene, const FlowSettings& s, const Teuchos::ParameterList& deck, const RunOptions& options,
+                FlowCase<Dim>& c) {
   return withKernel<Dim>(s.kernel, [&](auto kernel) { return runFlow<Dim, typename decltype(kernel)::type>(comm, scene, s, deck, options, c); });
 }
 
 template int runFlowCase<2>(MPI_Comm, const std::string&, const FlowSettings&, const Teuchos::ParameterList&, const RunOptions&, FlowCase<2>&);
 template int runFlowCase<3>(MPI_Comm, const std::string&, const FlowSettings&, const Teuchos::ParameterList&, const RunOptions&, FlowCase<3>&);
 
-} // namespace Isph
+}  // namespace Isph

@@ -48,6 +48,8 @@ private:
   FlowSceneSpec<Dim> spec_;
 };
 
-template <int Dim> std::unique_ptr<Scene> makeFlowScene(FlowSceneSpec<Dim> spec) { return std::make_unique<FlowScene<Dim>>(std::move(spec)); }
+template <int Dim> std::unique_ptr<Scene> makeFlowScene(FlowSceneSpec<Dim> spec) {
+  return std::make_unique<FlowScene<Dim>>(std::move(spec));
+}
 
-} // namespace Isph
+}  // namespace Isph

@@ -9,13 +9,11 @@ namespace Isph {
 
 enum class KernelType { WendlandC2, WendlandC4 };
 
-template <class Kernel> struct KernelTag {
-  using type = Kernel;
-};
+template <class Kernel> struct KernelTag { using type = Kernel; };
 
 template <int Dim, class F> decltype(auto) withKernel(KernelType k, F&& f) {
   if (k == KernelType::WendlandC4) return f(KernelTag<WendlandC4<Dim>>{});
   return f(KernelTag<WendlandC2<Dim>>{});
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -48,7 +48,6 @@ Settings checkedSettings(const Teuchos::ParameterList& deck) {
   return s;
 }
 
-
 template <int Dim, class Kernel> int runScene(MPI_Comm comm, const Settings& s, const Teuchos::ParameterList& deck, const RunOptions& options) {
   int rank = 0, ranks = 1;
   MPI_Comm_rank(comm, &rank);
@@ -98,9 +97,9 @@ template <int Dim, class Kernel> int runScene(MPI_Comm comm, const Settings& s, 
     standardLaplacian(ExecSpace(), disc.neighborhood(), w, ConstScalarView<MemSpace>(P.volume), ConstScalarView<MemSpace>(f), lap_std);
   }
   // errors against the exact gradient and Laplacian -D (2 pi)^2 f
-  const OperatorErrorSums local = manufacturedErrors(ExecSpace(), P.n_owned, Dim * 4.0 * M_PI * M_PI, ConstScalarView<MemSpace>(f), ConstPointView<Dim, MemSpace>(gf),
-                                                     ConstPointView<Dim, MemSpace>(grad), ConstScalarView<MemSpace>(lap), ConstScalarView<MemSpace>(div),
-                                                     ConstScalarView<MemSpace>(lap_std));
+  const OperatorErrorSums local = manufacturedErrors(ExecSpace(), P.n_owned, Dim * 4.0 * M_PI * M_PI, ConstScalarView<MemSpace>(f),
+                                                     ConstPointView<Dim, MemSpace>(gf), ConstPointView<Dim, MemSpace>(grad), ConstScalarView<MemSpace>(lap),
+                                                     ConstScalarView<MemSpace>(div), ConstScalarView<MemSpace>(lap_std));
   OperatorErrorSums all{};
   MPI_Allreduce(&local, &all, OperatorErrorSums::n, MPI_DOUBLE, MPI_SUM, comm);
   long long counts[3] = {P.n_owned, P.n_ghost, static_cast<long long>(disc.neighbors().numPairs())}, totals[3];
@@ -136,9 +135,8 @@ template <int Dim, class Kernel> int runScene(MPI_Comm comm, const Settings& s, 
   r["throughput"]["operators_pairs_per_s"] = op > 0 ? totals[2] / op : 0.0;
   BuildInfo::describe(r["build"], ranks);
   if (rank == 0) {
-    std::fprintf(stderr, "isph operators: %dD, %lld particles on %d rank(s), %lld pairs; errors: gradient %.3e, laplacian %.3e (uncorrected %.3e)\n",
-                 Dim, totals[0], ranks, totals[2], std::sqrt(all.grad_e / all.grad_n), std::sqrt(all.lap_e / all.lap_n),
-                 std::sqrt(all.std_e / all.lap_n));
+    std::fprintf(stderr, "isph operators: %dD, %lld particles on %d rank(s), %lld pairs; errors: gradient %.3e, laplacian %.3e (uncorrected %.3e)\n", Dim,
+                 totals[0], ranks, totals[2], std::sqrt(all.grad_e / all.grad_n), std::sqrt(all.lap_e / all.lap_n), std::sqrt(all.std_e / all.lap_n));
     publishReport(options, report, deck);
   }
   return 0;
@@ -146,9 +144,7 @@ template <int Dim, class Kernel> int runScene(MPI_Comm comm, const Settings& s, 
 
 class OperatorsScene : public Scene {
 public:
-  std::string description() const override {
-    return "corrected SPH operators on a perturbed lattice in the unit periodic box: errors and cost";
-  }
+  std::string description() const override { return "corrected SPH operators on a perturbed lattice in the unit periodic box: errors and cost"; }
   Teuchos::ParameterList validParameters() const override {
     Teuchos::ParameterList p("isph");
     p.set("scene", std::string("operators"), "scene name");
@@ -163,14 +159,15 @@ public:
   }
   int run(MPI_Comm comm, const Teuchos::ParameterList& deck, const RunOptions& options) override {
     const Settings s = checkedSettings(deck);
-    if (s.dimension == 2)
-      return withKernel<2>(s.kernel, [&](auto kernel) { return runScene<2, typename decltype(kernel)::type>(comm, s, deck, options); });
+    if (s.dimension == 2) return withKernel<2>(s.kernel, [&](auto kernel) { return runScene<2, typename decltype(kernel)::type>(comm, s, deck, options); });
     return withKernel<3>(s.kernel, [&](auto kernel) { return runScene<3, typename decltype(kernel)::type>(comm, s, deck, options); });
   }
 };
 
-} // namespace
+}  // namespace
 
-std::unique_ptr<Scene> makeOperatorsScene() { return std::make_unique<OperatorsScene>(); }
+std::unique_ptr<Scene> makeOperatorsScene() {
+  return std::make_unique<OperatorsScene>();
+}
 
-} // namespace Isph
+}  // namespace Isph

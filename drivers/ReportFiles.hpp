@@ -21,4 +21,4 @@ inline void publishReport(const RunOptions& options, const YamlNode& report, con
   }
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -14,7 +14,7 @@ namespace Isph {
 struct RunOptions {
   std::string output_dir;  ///< empty: no files written
   std::string deck_path;
-  std::string restart;     ///< checkpoint to resume from (empty: start from the initial state)
+  std::string restart;  ///< checkpoint to resume from (empty: start from the initial state)
 };
 
 class Scene {
@@ -33,4 +33,4 @@ using SceneFactory = std::function<std::unique_ptr<Scene>()>;
 /// Scene name -> creator, one line per scene in Scenes.cpp.
 const std::map<std::string, SceneFactory>& sceneRegistry();
 
-} // namespace Isph
+}  // namespace Isph

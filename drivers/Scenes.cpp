@@ -30,4 +30,4 @@ const std::map<std::string, SceneFactory>& sceneRegistry() {
   return registry;
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -49,7 +49,7 @@ inline void checkKeys(const Teuchos::ParameterList& l, const std::string& where,
   }
 }
 
-} // namespace Detail
+}  // namespace Detail
 
 /// The solids of `list` (each entry one solid, or a file of spheres), in a Dim-dimensional scene.
 inline std::vector<Solid> parseSolids(const Teuchos::ParameterList& list, int dim, const std::string& prefix = "solids") {
@@ -94,8 +94,9 @@ inline std::vector<Solid> parseSolids(const Teuchos::ParameterList& list, int di
       const bool cyl3 = type == "cylinder" && dim == 3;
       if ((type == "circle" && dim != 2) || (type == "sphere" && dim != 3))
         throw DeckError("key '" + where + ".type': " + type + " needs a " + (type == "circle" ? "2D" : "3D") + " scene");
-      checkKeys(l, where, cyl3 ? std::vector<std::string>{"type", "center", "radius", "axis", "velocity", "slip"}
-                               : std::vector<std::string>{"type", "center", "radius", "velocity", "slip"});
+      checkKeys(l, where,
+                cyl3 ? std::vector<std::string>{"type", "center", "radius", "axis", "velocity", "slip"}
+                     : std::vector<std::string>{"type", "center", "radius", "velocity", "slip"});
       s.type = type == "sphere" ? Solid::Sphere : Solid::Cylinder;
       copy(s.a, numberList(l, "center", where, dim));
       s.radius = number(l, "radius", where);
@@ -140,4 +141,4 @@ inline std::vector<Solid> parseSolids(const Teuchos::ParameterList& list, int di
   return out;
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -56,7 +56,7 @@ int run(int argc, char** argv, int rank) {
   return scene->run(MPI_COMM_WORLD, deck, options);
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);

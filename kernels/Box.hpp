@@ -38,9 +38,7 @@ template <int Dim> struct Box {
     return true;
   }
   /// Component d of x shifted by the image `code`.
-  KOKKOS_INLINE_FUNCTION double shifted(double x, int code, int d) const {
-    return x + shiftComponent(code, d) * length(d);
-  }
+  KOKKOS_INLINE_FUNCTION double shifted(double x, int code, int d) const { return x + shiftComponent(code, d) * length(d); }
 };
 
 /// m in every direction (lattice sizes of cubes).
@@ -50,4 +48,4 @@ template <int Dim> Kokkos::Array<int, Dim> uniformCounts(int m) {
   return a;
 }
 
-} // namespace Isph
+}  // namespace Isph

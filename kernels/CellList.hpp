@@ -35,15 +35,13 @@ template <int Dim, class MemSpace> struct CellList {
 };
 
 namespace Detail {
-template <int Dim> struct BoundsReducer {
-  double lo[Dim], hi[Dim];
-};
-} // namespace Detail
+template <int Dim> struct BoundsReducer { double lo[Dim], hi[Dim]; };
+}  // namespace Detail
 
 /// Builds the cell list of the first n points of x.
 template <class ExecSpace, int Dim>
 CellList<Dim, typename ExecSpace::memory_space> buildCellList(const ExecSpace& space, const ConstPointView<Dim, typename ExecSpace::memory_space>& x, int n,
-                                                             double cutoff) {
+                                                              double cutoff) {
   using Mem = typename ExecSpace::memory_space;
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   CellList<Dim, Mem> list;
@@ -54,12 +52,18 @@ CellList<Dim, typename ExecSpace::memory_space> buildCellList(const ExecSpace& s
     lo[d] = 0.0;
     hi[d] = 0.0;
     if (n == 0) continue;
-    Kokkos::parallel_reduce("Isph::CellList::bounds", Policy(space, 0, n), KOKKOS_LAMBDA(int i, double& m) {
-      if (x(i, d) < m) m = x(i, d);
-    }, Kokkos::Min<double>(lo[d]));
-    Kokkos::parallel_reduce("Isph::CellList::bounds", Policy(space, 0, n), KOKKOS_LAMBDA(int i, double& m) {
-      if (x(i, d) > m) m = x(i, d);
-    }, Kokkos::Max<double>(hi[d]));
+    Kokkos::parallel_reduce(
+        "Isph::CellList::bounds", Policy(space, 0, n),
+        KOKKOS_LAMBDA(int i, double& m) {
+          if (x(i, d) < m) m = x(i, d);
+        },
+        Kokkos::Min<double>(lo[d]));
+    Kokkos::parallel_reduce(
+        "Isph::CellList::bounds", Policy(space, 0, n),
+        KOKKOS_LAMBDA(int i, double& m) {
+          if (x(i, d) > m) m = x(i, d);
+        },
+        Kokkos::Max<double>(hi[d]));
   }
   // cells a little wider than the cutoff, so that rounding in the binning cannot split a pair
   // across non-adjacent cells; coarsen if the set is so sparse that cells would outnumber points
@@ -86,24 +90,27 @@ CellList<Dim, typename ExecSpace::memory_space> buildCellList(const ExecSpace& s
   auto offset = list.cell_offset;
   auto points = list.cell_points;
   const CellGrid<Dim> grid = g;
-  Kokkos::parallel_for("Isph::CellList::bin", Policy(space, 0, n), KOKKOS_LAMBDA(int i) {
-    int c[Dim];
-    for (int d = 0; d < Dim; ++d) c[d] = grid.cellCoord(x(i, d), d);
-    const int k = grid.cellIndex(c);
-    cell_of(i) = k;
-    Kokkos::atomic_increment(&offset(k));
-  });
-  Kokkos::parallel_scan("Isph::CellList::scan", Policy(space, 0, ncell + 1), KOKKOS_LAMBDA(int k, int& sum, bool final) {
-    const int c = k < ncell ? offset(k) : 0;
-    if (final) offset(k) = sum;
-    sum += c;
-  });
+  Kokkos::parallel_for(
+      "Isph::CellList::bin", Policy(space, 0, n), KOKKOS_LAMBDA(int i) {
+        int c[Dim];
+        for (int d = 0; d < Dim; ++d) c[d] = grid.cellCoord(x(i, d), d);
+        const int k = grid.cellIndex(c);
+        cell_of(i) = k;
+        Kokkos::atomic_increment(&offset(k));
+      });
+  Kokkos::parallel_scan(
+      "Isph::CellList::scan", Policy(space, 0, ncell + 1), KOKKOS_LAMBDA(int k, int& sum, bool final) {
+        const int c = k < ncell ? offset(k) : 0;
+        if (final) offset(k) = sum;
+        sum += c;
+      });
   Kokkos::View<int*, Mem> fill(Kokkos::view_alloc(space, "Isph::CellList::fillCount"), ncell);
-  Kokkos::parallel_for("Isph::CellList::fill", Policy(space, 0, n), KOKKOS_LAMBDA(int i) {
-    const int k = cell_of(i);
-    points(offset(k) + Kokkos::atomic_fetch_add(&fill(k), 1)) = i;
-  });
+  Kokkos::parallel_for(
+      "Isph::CellList::fill", Policy(space, 0, n), KOKKOS_LAMBDA(int i) {
+        const int k = cell_of(i);
+        points(offset(k) + Kokkos::atomic_fetch_add(&fill(k), 1)) = i;
+      });
   return list;
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -10,7 +10,7 @@ template <int Dim, class MemSpace, class Kernel, class Field>
 KOKKOS_INLINE_FUNCTION void correctedGradientAt(const Neighborhood<Dim, MemSpace>& nb, const Kernel& w, const ConstScalarView<MemSpace>& volume,
                                                 const ConstTensorView<Dim, MemSpace>& G, const Field& f, int i, double (&g)[Dim]) {
   double s[Dim] = {};
-  nb.forPairs(i, [&](size_t, int j, const double (&r)[Dim], double rn) {
+  nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
     const double c = (f(j) - f(i)) * w.derivative(rn) / rn * volume(j);
     for (int d = 0; d < Dim; ++d) s[d] += c * r[d];
   });
@@ -22,15 +22,14 @@ KOKKOS_INLINE_FUNCTION void correctedGradientAt(const Neighborhood<Dim, MemSpace
 
 template <class ExecSpace, int Dim, class Kernel>
 void correctedGradient(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, const Kernel& w,
-                       const ConstScalarView<typename ExecSpace::memory_space>& volume,
-                       const ConstTensorView<Dim, typename ExecSpace::memory_space>& G,
-                       const ConstScalarView<typename ExecSpace::memory_space>& f,
-                       const PointView<Dim, typename ExecSpace::memory_space>& grad) {
-  Kokkos::parallel_for("Isph::CorrectedGradient", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
-    double g[Dim];
-    correctedGradientAt(nb, w, volume, G, f, i, g);
-    for (int d = 0; d < Dim; ++d) grad(i, d) = g[d];
-  });
+                       const ConstScalarView<typename ExecSpace::memory_space>& volume, const ConstTensorView<Dim, typename ExecSpace::memory_space>& G,
+                       const ConstScalarView<typename ExecSpace::memory_space>& f, const PointView<Dim, typename ExecSpace::memory_space>& grad) {
+  Kokkos::parallel_for(
+      "Isph::CorrectedGradient", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
+        double g[Dim];
+        correctedGradientAt(nb, w, volume, G, f, i, g);
+        for (int d = 0; d < Dim; ++d) grad(i, d) = g[d];
+      });
 }
 
-} // namespace Isph
+}  // namespace Isph

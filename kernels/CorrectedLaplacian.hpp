@@ -18,66 +18,64 @@ KOKKOS_INLINE_FUNCTION double laplacianPairWeight(const ConstTensorView<Dim, Mem
     for (int b = 0; b < Dim; ++b) q += r[a] * L(i, a, b) * r[b];
   return w.derivative(rn) * q / (rn * rn);
 }
-} // namespace Detail
+}  // namespace Detail
 
 template <class ExecSpace, int Dim, class Kernel>
 void correctedLaplacian(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, const Kernel& w,
-                        const ConstScalarView<typename ExecSpace::memory_space>& volume,
-                        const ConstTensorView<Dim, typename ExecSpace::memory_space>& G,
-                        const ConstTensorView<Dim, typename ExecSpace::memory_space>& L,
-                        const ConstScalarView<typename ExecSpace::memory_space>& f,
+                        const ConstScalarView<typename ExecSpace::memory_space>& volume, const ConstTensorView<Dim, typename ExecSpace::memory_space>& G,
+                        const ConstTensorView<Dim, typename ExecSpace::memory_space>& L, const ConstScalarView<typename ExecSpace::memory_space>& f,
                         const ScalarView<typename ExecSpace::memory_space>& lap) {
   using Mem = typename ExecSpace::memory_space;
-  Kokkos::parallel_for("Isph::CorrectedLaplacian", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
-    double g[Dim];
-    correctedGradientAt(nb, w, volume, G, f, i, g);
-    double sum = 0.0;
-    nb.forPairs(i, [&](size_t, int j, const double (&r)[Dim], double rn) {
-      double eg = 0.0;
-      for (int d = 0; d < Dim; ++d) eg += r[d] * g[d];
-      sum += Detail::laplacianPairWeight<Dim, Mem>(L, w, i, r, rn) * ((f(i) - f(j)) - eg) / rn * volume(j);
-    });
-    lap(i) = 2.0 * sum;
-  });
+  Kokkos::parallel_for(
+      "Isph::CorrectedLaplacian", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
+        double g[Dim];
+        correctedGradientAt(nb, w, volume, G, f, i, g);
+        double sum = 0.0;
+        nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
+          double eg = 0.0;
+          for (int d = 0; d < Dim; ++d) eg += r[d] * g[d];
+          sum += Detail::laplacianPairWeight<Dim, Mem>(L, w, i, r, rn) * ((f(i) - f(j)) - eg) / rn * volume(j);
+        });
+        lap(i) = 2.0 * sum;
+      });
 }
 
 /// Row coefficients a_k (aligned with nb.index) with lap f_i = sum_k a_k f(index_k). Each row
 /// sums to zero: constants are in the null space.
 template <class ExecSpace, int Dim, class Kernel>
 void laplacianCoefficients(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, const Kernel& w,
-                           const ConstScalarView<typename ExecSpace::memory_space>& volume,
-                           const ConstTensorView<Dim, typename ExecSpace::memory_space>& G,
-                           const ConstTensorView<Dim, typename ExecSpace::memory_space>& L,
-                           const ScalarView<typename ExecSpace::memory_space>& coeff) {
+                           const ConstScalarView<typename ExecSpace::memory_space>& volume, const ConstTensorView<Dim, typename ExecSpace::memory_space>& G,
+                           const ConstTensorView<Dim, typename ExecSpace::memory_space>& L, const ScalarView<typename ExecSpace::memory_space>& coeff) {
   using Mem = typename ExecSpace::memory_space;
-  Kokkos::parallel_for("Isph::LaplacianCoefficients", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
-    // b_i = 2 sum_j s_ij V_j e_ij: how the row sees grad f_i
-    double b[Dim] = {};
-    nb.forPairs(i, [&](size_t, int j, const double (&r)[Dim], double rn) {
-      const double c = 2.0 * Detail::laplacianPairWeight<Dim, Mem>(L, w, i, r, rn) * volume(j) / rn;
-      for (int d = 0; d < Dim; ++d) b[d] += c * r[d];
-    });
-    double bG[Dim];  // b^T G_i
-    for (int n = 0; n < Dim; ++n) {
-      bG[n] = 0.0;
-      for (int m = 0; m < Dim; ++m) bG[n] += b[m] * G(i, m, n);
-    }
-    size_t diag = nb.offset(i);
-    for (size_t k = nb.offset(i); k < nb.offset(i + 1); ++k) {
-      coeff(k) = 0.0;
-      if (nb.index(k) == i) diag = k;
-    }
-    double row_sum = 0.0;
-    nb.forPairs(i, [&](size_t k, int j, const double (&r)[Dim], double rn) {
-      double bGr = 0.0;
-      for (int d = 0; d < Dim; ++d) bGr += bG[d] * r[d];
-      // -2 s_ij V_j / r  from (f_i - f_j)/r, and -(b . G grad W_ij) V_j from -e . grad f_i
-      const double a = -2.0 * Detail::laplacianPairWeight<Dim, Mem>(L, w, i, r, rn) * volume(j) / rn - bGr * w.derivative(rn) / rn * volume(j);
-      coeff(k) = a;
-      row_sum += a;
-    });
-    coeff(diag) -= row_sum;
-  });
+  Kokkos::parallel_for(
+      "Isph::LaplacianCoefficients", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
+        // b_i = 2 sum_j s_ij V_j e_ij: how the row sees grad f_i
+        double b[Dim] = {};
+        nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
+          const double c = 2.0 * Detail::laplacianPairWeight<Dim, Mem>(L, w, i, r, rn) * volume(j) / rn;
+          for (int d = 0; d < Dim; ++d) b[d] += c * r[d];
+        });
+        double bG[Dim];  // b^T G_i
+        for (int n = 0; n < Dim; ++n) {
+          bG[n] = 0.0;
+          for (int m = 0; m < Dim; ++m) bG[n] += b[m] * G(i, m, n);
+        }
+        size_t diag = nb.offset(i);
+        for (size_t k = nb.offset(i); k < nb.offset(i + 1); ++k) {
+          coeff(k) = 0.0;
+          if (nb.index(k) == i) diag = k;
+        }
+        double row_sum = 0.0;
+        nb.forPairs(i, [&](size_t k, int j, const double(&r)[Dim], double rn) {
+          double bGr = 0.0;
+          for (int d = 0; d < Dim; ++d) bGr += bG[d] * r[d];
+          // -2 s_ij V_j / r  from (f_i - f_j)/r, and -(b . G grad W_ij) V_j from -e . grad f_i
+          const double a = -2.0 * Detail::laplacianPairWeight<Dim, Mem>(L, w, i, r, rn) * volume(j) / rn - bGr * w.derivative(rn) / rn * volume(j);
+          coeff(k) = a;
+          row_sum += a;
+        });
+        coeff(diag) -= row_sum;
+      });
 }
 
-} // namespace Isph
+}  // namespace Isph

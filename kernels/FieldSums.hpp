@@ -23,7 +23,7 @@ template <class T> struct FieldSums : T {
   }
 };
 
-} // namespace Isph
+}  // namespace Isph
 
 template <class T> struct Kokkos::reduction_identity<Isph::FieldSums<T>> {
   KOKKOS_FORCEINLINE_FUNCTION static Isph::FieldSums<T> sum() { return {}; }

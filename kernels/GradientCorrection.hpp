@@ -10,20 +10,20 @@ namespace Isph {
 
 template <class ExecSpace, int Dim, class Kernel>
 void computeGradientCorrection(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, const Kernel& w,
-                               const ConstScalarView<typename ExecSpace::memory_space>& volume,
-                               const TensorView<Dim, typename ExecSpace::memory_space>& G) {
-  Kokkos::parallel_for("Isph::GradientCorrection", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
-    double b[Dim][Dim] = {};
-    nb.forPairs(i, [&](size_t, int j, const double (&r)[Dim], double rn) {
-      const double f = -w.derivative(rn) / rn * volume(j);  // grad W = W'/r r
-      for (int m = 0; m < Dim; ++m)
-        for (int n = 0; n < Dim; ++n) b[m][n] += f * r[m] * r[n];
-    });
-    double inv[Dim][Dim];
-    invertDense<Dim>(b, inv);
-    for (int m = 0; m < Dim; ++m)
-      for (int n = 0; n < Dim; ++n) G(i, m, n) = inv[m][n];
-  });
+                               const ConstScalarView<typename ExecSpace::memory_space>& volume, const TensorView<Dim, typename ExecSpace::memory_space>& G) {
+  Kokkos::parallel_for(
+      "Isph::GradientCorrection", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
+        double b[Dim][Dim] = {};
+        nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
+          const double f = -w.derivative(rn) / rn * volume(j);  // grad W = W'/r r
+          for (int m = 0; m < Dim; ++m)
+            for (int n = 0; n < Dim; ++n) b[m][n] += f * r[m] * r[n];
+        });
+        double inv[Dim][Dim];
+        invertDense<Dim>(b, inv);
+        for (int m = 0; m < Dim; ++m)
+          for (int n = 0; n < Dim; ++n) G(i, m, n) = inv[m][n];
+      });
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -28,10 +28,9 @@ template <int Dim> KOKKOS_INLINE_FUNCTION double distanceToBoxSquared(const doub
 /// `cutoff` of [target_lo, target_hi]. The zero shift is included only if `include_unshifted`
 /// (false when the target is the points' own subdomain). Output is ordered by (i, s).
 template <class ExecSpace, int Dim>
-HaloSelection<typename ExecSpace::memory_space>
-selectHalo(const ExecSpace& space, const ConstPointView<Dim, typename ExecSpace::memory_space>& x, int n, const Box<Dim>& box,
-           const ArrayArg<double, Dim>& target_lo, const ArrayArg<double, Dim>& target_hi, double cutoff,
-           bool include_unshifted) {
+HaloSelection<typename ExecSpace::memory_space> selectHalo(const ExecSpace& space, const ConstPointView<Dim, typename ExecSpace::memory_space>& x, int n,
+                                                           const Box<Dim>& box, const ArrayArg<double, Dim>& target_lo, const ArrayArg<double, Dim>& target_hi,
+                                                           double cutoff, bool include_unshifted) {
   using Mem = typename ExecSpace::memory_space;
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   const double cut2 = cutoff * cutoff;
@@ -46,33 +45,38 @@ selectHalo(const ExecSpace& space, const ConstPointView<Dim, typename ExecSpace:
     return distanceToBoxSquared<Dim>(y, lo, hi) < cut2;
   };
   Kokkos::View<int*, Mem> offset(Kokkos::view_alloc(space, "Isph::HaloSelect::offset"), n + 1);
-  Kokkos::parallel_for("Isph::HaloSelect::count", Policy(space, 0, n), KOKKOS_LAMBDA(int i) {
-    int c = 0;
-    for (int s = 0; s < Box<Dim>::numShifts(); ++s) c += selected(i, s) ? 1 : 0;
-    offset(i) = c;
-  });
+  Kokkos::parallel_for(
+      "Isph::HaloSelect::count", Policy(space, 0, n), KOKKOS_LAMBDA(int i) {
+        int c = 0;
+        for (int s = 0; s < Box<Dim>::numShifts(); ++s) c += selected(i, s) ? 1 : 0;
+        offset(i) = c;
+      });
   int total = 0;
-  Kokkos::parallel_scan("Isph::HaloSelect::scan", Policy(space, 0, n + 1), KOKKOS_LAMBDA(int i, int& sum, bool final) {
-    const int c = i < n ? offset(i) : 0;
-    if (final) offset(i) = sum;
-    sum += c;
-  }, total);
+  Kokkos::parallel_scan(
+      "Isph::HaloSelect::scan", Policy(space, 0, n + 1),
+      KOKKOS_LAMBDA(int i, int& sum, bool final) {
+        const int c = i < n ? offset(i) : 0;
+        if (final) offset(i) = sum;
+        sum += c;
+      },
+      total);
   HaloSelection<Mem> out;
   out.count = total;
   out.index = Kokkos::View<int*, Mem>(Kokkos::view_alloc(space, Kokkos::WithoutInitializing, "Isph::HaloSelect::index"), total);
   out.shift = Kokkos::View<int*, Mem>(Kokkos::view_alloc(space, Kokkos::WithoutInitializing, "Isph::HaloSelect::shift"), total);
   auto index = out.index;
   auto shift = out.shift;
-  Kokkos::parallel_for("Isph::HaloSelect::fill", Policy(space, 0, n), KOKKOS_LAMBDA(int i) {
-    int k = offset(i);
-    for (int s = 0; s < Box<Dim>::numShifts(); ++s)
-      if (selected(i, s)) {
-        index(k) = i;
-        shift(k) = s;
-        ++k;
-      }
-  });
+  Kokkos::parallel_for(
+      "Isph::HaloSelect::fill", Policy(space, 0, n), KOKKOS_LAMBDA(int i) {
+        int k = offset(i);
+        for (int s = 0; s < Box<Dim>::numShifts(); ++s)
+          if (selected(i, s)) {
+            index(k) = i;
+            shift(k) = s;
+            ++k;
+          }
+      });
   return out;
 }
 
-} // namespace Isph
+}  // namespace Isph

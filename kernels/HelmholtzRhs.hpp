@@ -15,8 +15,8 @@ struct HelmholtzRhsTerms {
   double r = 0.0;       ///< (1 - theta) / theta (0: backward Euler, no A_H u^n needed)
   double dt_rho = 0.0;  ///< dt / rho
   double dt = 0.0;
-  double c = 0.0;       ///< dt nu
-  bool walls = false;   ///< add c b (the walls' known part)
+  double c = 0.0;                               ///< dt nu
+  bool walls = false;                           ///< add c b (the walls' known part)
   Kokkos::Array<double, 3> g{{0.0, 0.0, 0.0}};  ///< body force (acceleration)
 };
 
@@ -27,21 +27,23 @@ void helmholtzRhs(const ExecSpace& space, int n, int n_fluid, const HelmholtzRhs
   const double r = t.r, dt_rho = t.dt_rho, dt = t.dt, c = t.c;
   const bool walls = t.walls;
   const auto g = t.g;
-  Kokkos::parallel_for("Isph::HelmholtzRhs", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(int i) {
-    for (int d = 0; d < Dim; ++d)
-      rhs(i, d) = i >= n_fluid ? un(i, d)
-                               : un(i, d) + (r > 0.0 ? r * (un(i, d) - au(i, d)) : 0.0) - dt_rho * grad_p(i, d) + dt * g[d] + (walls ? c * known(i, d) : 0.0);
-  });
+  Kokkos::parallel_for(
+      "Isph::HelmholtzRhs", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < Dim; ++d)
+          rhs(i, d) = i >= n_fluid
+                          ? un(i, d)
+                          : un(i, d) + (r > 0.0 ? r * (un(i, d) - au(i, d)) : 0.0) - dt_rho * grad_p(i, d) + dt * g[d] + (walls ? c * known(i, d) : 0.0);
+      });
 }
 
 /// Explicit viscous term, component k: u*_k = u^n_k + dt nu (L u^n)_k - dt/rho d_k p^n.
 template <class ExecSpace, int Dim>
 void explicitViscousUpdate(const ExecSpace& space, int n, int k, double c, double dt_rho, const MultiColumnView<typename ExecSpace::memory_space>& un,
-                           const ConstScalarView<typename ExecSpace::memory_space>& lap_k,
-                           const ConstPointView<Dim, typename ExecSpace::memory_space>& grad_p, const MultiColumnView<typename ExecSpace::memory_space>& us) {
-  Kokkos::parallel_for("Isph::HelmholtzRhs::explicit", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(int i) {
-    us(i, k) = un(i, k) + c * lap_k(i) - dt_rho * grad_p(i, k);
-  });
+                           const ConstScalarView<typename ExecSpace::memory_space>& lap_k, const ConstPointView<Dim, typename ExecSpace::memory_space>& grad_p,
+                           const MultiColumnView<typename ExecSpace::memory_space>& us) {
+  Kokkos::parallel_for(
+      "Isph::HelmholtzRhs::explicit", Kokkos::RangePolicy<ExecSpace>(space, 0, n),
+      KOKKOS_LAMBDA(int i) { us(i, k) = un(i, k) + c * lap_k(i) - dt_rho * grad_p(i, k); });
 }
 
-} // namespace Isph
+}  // namespace Isph

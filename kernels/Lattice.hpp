@@ -25,8 +25,7 @@ KOKKOS_INLINE_FUNCTION double uniformSigned(std::uint64_t seed, std::uint64_t i,
 /// lattice of the box, moved by a uniform random amount in [-chi, chi] spacings and wrapped
 /// back into periodic directions. Depends only on its arguments: any rank can make any point.
 template <int Dim>
-KOKKOS_INLINE_FUNCTION double latticeCoordinate(const Box<Dim>& box, const ArrayArg<int, Dim>& n, double chi, std::uint64_t seed, long long i,
-                                                int d) {
+KOKKOS_INLINE_FUNCTION double latticeCoordinate(const Box<Dim>& box, const ArrayArg<int, Dim>& n, double chi, std::uint64_t seed, long long i, int d) {
   long long rest = i;
   for (int e = 0; e < d; ++e) rest /= n[e];
   const int c = static_cast<int>(rest % n[d]);
@@ -41,15 +40,16 @@ KOKKOS_INLINE_FUNCTION double latticeCoordinate(const Box<Dim>& box, const Array
 
 /// The whole lattice of latticeCoordinate(), in point order.
 template <class ExecSpace, int Dim>
-PointView<Dim, typename ExecSpace::memory_space> makeLattice(const ExecSpace& space, const Box<Dim>& box, const ArrayArg<int, Dim>& n,
-                                                             double chi, std::uint64_t seed) {
+PointView<Dim, typename ExecSpace::memory_space> makeLattice(const ExecSpace& space, const Box<Dim>& box, const ArrayArg<int, Dim>& n, double chi,
+                                                             std::uint64_t seed) {
   long long total = 1;
   for (int d = 0; d < Dim; ++d) total *= n[d];
   PointView<Dim, typename ExecSpace::memory_space> x(Kokkos::view_alloc(space, Kokkos::WithoutInitializing, "Isph::Lattice::x"), total);
-  Kokkos::parallel_for("Isph::Lattice", Kokkos::RangePolicy<ExecSpace>(space, 0, total), KOKKOS_LAMBDA(long long i) {
-    for (int d = 0; d < Dim; ++d) x(i, d) = latticeCoordinate<Dim>(box, n, chi, seed, i, d);
-  });
+  Kokkos::parallel_for(
+      "Isph::Lattice", Kokkos::RangePolicy<ExecSpace>(space, 0, total), KOKKOS_LAMBDA(long long i) {
+        for (int d = 0; d < Dim; ++d) x(i, d) = latticeCoordinate<Dim>(box, n, chi, seed, i, d);
+      });
   return x;
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -34,12 +34,12 @@ KOKKOS_INLINE_FUNCTION void forStencil(const CellGrid<Dim>& g, const Kokkos::Vie
     for (int p = offset(k); p < offset(k + 1); ++p) f(points(p));
   }
 }
-} // namespace Detail
+}  // namespace Detail
 
 /// Neighbours of the first n_rows of the n points x, within `cutoff` (r^2 < cutoff^2).
 template <class ExecSpace, int Dim>
-NeighborList<typename ExecSpace::memory_space> buildNeighborList(const ExecSpace& space, const ConstPointView<Dim, typename ExecSpace::memory_space>& x, int n_rows,
-                                                                 int n, double cutoff) {
+NeighborList<typename ExecSpace::memory_space> buildNeighborList(const ExecSpace& space, const ConstPointView<Dim, typename ExecSpace::memory_space>& x,
+                                                                 int n_rows, int n, double cutoff) {
   using Mem = typename ExecSpace::memory_space;
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   const auto cells = buildCellList(space, x, n, cutoff);
@@ -68,33 +68,38 @@ NeighborList<typename ExecSpace::memory_space> buildNeighborList(const ExecSpace
       if (r2 < cut2) f(j);
     });
   };
-  Kokkos::parallel_for("Isph::NeighborList::count", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) {
-    size_t count = 0;
-    visit(i, [&](int) { ++count; });
-    offset(i) = count;
-  });
+  Kokkos::parallel_for(
+      "Isph::NeighborList::count", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) {
+        size_t count = 0;
+        visit(i, [&](int) { ++count; });
+        offset(i) = count;
+      });
   size_t total = 0;
-  Kokkos::parallel_scan("Isph::NeighborList::scan", Policy(space, 0, n_rows + 1), KOKKOS_LAMBDA(int i, size_t& sum, bool final) {
-    const size_t c = i < n_rows ? offset(i) : 0;
-    if (final) offset(i) = sum;
-    sum += c;
-  }, total);
+  Kokkos::parallel_scan(
+      "Isph::NeighborList::scan", Policy(space, 0, n_rows + 1),
+      KOKKOS_LAMBDA(int i, size_t& sum, bool final) {
+        const size_t c = i < n_rows ? offset(i) : 0;
+        if (final) offset(i) = sum;
+        sum += c;
+      },
+      total);
   list.index = Kokkos::View<int*, Mem>(Kokkos::view_alloc(space, Kokkos::WithoutInitializing, "Isph::NeighborList::index"), total);
   auto index = list.index;
-  Kokkos::parallel_for("Isph::NeighborList::fill", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) {
-    const size_t begin = offset(i);
-    size_t end = begin;
-    visit(i, [&](int j) {
-      // insertion sort as we go: rows are short (tens of entries)
-      size_t k = end++;
-      while (k > begin && index(k - 1) > j) {
-        index(k) = index(k - 1);
-        --k;
-      }
-      index(k) = j;
-    });
-  });
+  Kokkos::parallel_for(
+      "Isph::NeighborList::fill", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) {
+        const size_t begin = offset(i);
+        size_t end = begin;
+        visit(i, [&](int j) {
+          // insertion sort as we go: rows are short (tens of entries)
+          size_t k = end++;
+          while (k > begin && index(k - 1) > j) {
+            index(k) = index(k - 1);
+            --k;
+          }
+          index(k) = j;
+        });
+      });
   return list;
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -7,7 +7,7 @@ namespace Isph {
 
 /// What an operator needs to walk the pairs of its rows.
 template <int Dim, class MemSpace> struct Neighborhood {
-  ConstPointView<Dim, MemSpace> x;            ///< rows first, then ghosts
+  ConstPointView<Dim, MemSpace> x;  ///< rows first, then ghosts
   Kokkos::View<const size_t*, MemSpace> offset;
   Kokkos::View<const int*, MemSpace> index;
   int n_rows = 0;
@@ -30,4 +30,4 @@ template <int Dim, class MemSpace> struct Neighborhood {
   }
 };
 
-} // namespace Isph
+}  // namespace Isph

@@ -13,26 +13,27 @@ namespace Isph {
 template <class ExecSpace, int Dim>
 void shiftParticles(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, double amplitude,
                     const PointView<Dim, typename ExecSpace::memory_space>& shift, double max_fraction = 0.1) {
-  Kokkos::parallel_for("Isph::ParticleShift", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
-    double mean = 0.0;
-    int count = 0;
-    nb.forPairs(i, [&](size_t, int, const double (&)[Dim], double rn) {
-      mean += rn;
-      ++count;
-    });
-    double s[Dim] = {};
-    if (count > 0) {
-      mean /= count;
-      nb.forPairs(i, [&](size_t, int, const double (&r)[Dim], double rn) {
-        const double f = mean * mean / (rn * rn) / rn;  // (rbar/r)^2 e, e = r/|r|
-        for (int d = 0; d < Dim; ++d) s[d] += f * r[d];
+  Kokkos::parallel_for(
+      "Isph::ParticleShift", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
+        double mean = 0.0;
+        int count = 0;
+        nb.forPairs(i, [&](size_t, int, const double(&)[Dim], double rn) {
+          mean += rn;
+          ++count;
+        });
+        double s[Dim] = {};
+        if (count > 0) {
+          mean /= count;
+          nb.forPairs(i, [&](size_t, int, const double(&r)[Dim], double rn) {
+            const double f = mean * mean / (rn * rn) / rn;  // (rbar/r)^2 e, e = r/|r|
+            for (int d = 0; d < Dim; ++d) s[d] += f * r[d];
+          });
+        }
+        double len2 = 0.0;
+        for (int d = 0; d < Dim; ++d) len2 += amplitude * amplitude * s[d] * s[d];
+        const double cap = max_fraction * mean, scale = len2 > cap * cap ? cap / Math::sqrt(len2) : 1.0;
+        for (int d = 0; d < Dim; ++d) shift(i, d) = scale * amplitude * s[d];
       });
-    }
-    double len2 = 0.0;
-    for (int d = 0; d < Dim; ++d) len2 += amplitude * amplitude * s[d] * s[d];
-    const double cap = max_fraction * mean, scale = len2 > cap * cap ? cap / Math::sqrt(len2) : 1.0;
-    for (int d = 0; d < Dim; ++d) shift(i, d) = scale * amplitude * s[d];
-  });
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -22,12 +22,13 @@ template <class ExecSpace, int Dim>
 void poissonRhs(const ExecSpace& space, int n, int n_fluid, double scale, double half_dt, const ConstScalarView<typename ExecSpace::memory_space>& div,
                 const ConstTensorView<Dim, typename ExecSpace::memory_space>& gu, const MultiColumnView<typename ExecSpace::memory_space>& b,
                 const MultiColumnView<typename ExecSpace::memory_space>& dp) {
-  Kokkos::parallel_for("Isph::PoissonRhs", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(int i) {
-    dp(i, 0) = 0.0;
-    b(i, 0) = 0.0;
-    if (i >= n_fluid) return;
-    b(i, 0) = scale * (div(i) - half_dt * traceOfSquare<Dim>(gu, i));
-  });
+  Kokkos::parallel_for(
+      "Isph::PoissonRhs", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(int i) {
+        dp(i, 0) = 0.0;
+        b(i, 0) = 0.0;
+        if (i >= n_fluid) return;
+        b(i, 0) = scale * (div(i) - half_dt * traceOfSquare<Dim>(gu, i));
+      });
 }
 
 /// max over rows 0 ... n - 1 of |div u - (dt/2) tr(grad u grad u)| (the constraint's residual).
@@ -35,10 +36,11 @@ template <class ExecSpace, int Dim>
 double constraintResidualMax(const ExecSpace& space, int n, double half_dt, const ConstScalarView<typename ExecSpace::memory_space>& div,
                              const ConstTensorView<Dim, typename ExecSpace::memory_space>& gu) {
   double m = 0.0;
-  Kokkos::parallel_reduce("Isph::PoissonRhs::residual", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(int i, double& a) {
-    a = Kokkos::Experimental::fmax(a, Kokkos::Experimental::fabs(div(i) - half_dt * traceOfSquare<Dim>(gu, i)));
-  }, Kokkos::Max<double>(m));
+  Kokkos::parallel_reduce(
+      "Isph::PoissonRhs::residual", Kokkos::RangePolicy<ExecSpace>(space, 0, n),
+      KOKKOS_LAMBDA(int i, double& a) { a = Kokkos::Experimental::fmax(a, Kokkos::Experimental::fabs(div(i) - half_dt * traceOfSquare<Dim>(gu, i))); },
+      Kokkos::Max<double>(m));
   return m;
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -73,4 +73,4 @@ template <int Dim> KOKKOS_INLINE_FUNCTION void symPair(int p, int& m, int& n) {
   }
 }
 
-} // namespace Isph
+}  // namespace Isph

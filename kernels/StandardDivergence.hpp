@@ -7,18 +7,18 @@ namespace Isph {
 
 template <class ExecSpace, int Dim, class Kernel>
 void standardDivergence(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, const Kernel& w,
-                        const ConstScalarView<typename ExecSpace::memory_space>& volume,
-                        const ConstPointView<Dim, typename ExecSpace::memory_space>& u,
+                        const ConstScalarView<typename ExecSpace::memory_space>& volume, const ConstPointView<Dim, typename ExecSpace::memory_space>& u,
                         const ScalarView<typename ExecSpace::memory_space>& div) {
-  Kokkos::parallel_for("Isph::StandardDivergence", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
-    double s = 0.0;
-    nb.forPairs(i, [&](size_t, int j, const double (&r)[Dim], double rn) {
-      double ur = 0.0;
-      for (int d = 0; d < Dim; ++d) ur += (u(j, d) - u(i, d)) * r[d];
-      s += ur * w.derivative(rn) / rn * volume(j);
-    });
-    div(i) = s;
-  });
+  Kokkos::parallel_for(
+      "Isph::StandardDivergence", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
+        double s = 0.0;
+        nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
+          double ur = 0.0;
+          for (int d = 0; d < Dim; ++d) ur += (u(j, d) - u(i, d)) * r[d];
+          s += ur * w.derivative(rn) / rn * volume(j);
+        });
+        div(i) = s;
+      });
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -8,16 +8,14 @@ namespace Isph {
 
 template <class ExecSpace, int Dim, class Kernel>
 void standardLaplacian(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, const Kernel& w,
-                       const ConstScalarView<typename ExecSpace::memory_space>& volume,
-                       const ConstScalarView<typename ExecSpace::memory_space>& f,
+                       const ConstScalarView<typename ExecSpace::memory_space>& volume, const ConstScalarView<typename ExecSpace::memory_space>& f,
                        const ScalarView<typename ExecSpace::memory_space>& lap) {
-  Kokkos::parallel_for("Isph::StandardLaplacian", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
-    double s = 0.0;
-    nb.forPairs(i, [&](size_t, int j, const double (&)[Dim], double rn) {
-      s += (f(i) - f(j)) * w.derivative(rn) / rn * volume(j);
-    });
-    lap(i) = 2.0 * s;
-  });
+  Kokkos::parallel_for(
+      "Isph::StandardLaplacian", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
+        double s = 0.0;
+        nb.forPairs(i, [&](size_t, int j, const double(&)[Dim], double rn) { s += (f(i) - f(j)) * w.derivative(rn) / rn * volume(j); });
+        lap(i) = 2.0 * s;
+      });
 }
 
-} // namespace Isph
+}  // namespace Isph

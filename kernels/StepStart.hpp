@@ -13,14 +13,15 @@ void beginStep(const ExecSpace& space, int n, int n_moving, double half_dt, cons
                const ConstPointView<Dim, typename ExecSpace::memory_space>& u, const ConstScalarView<typename ExecSpace::memory_space>& p,
                const PointView<Dim, typename ExecSpace::memory_space>& x_old, const MultiColumnView<typename ExecSpace::memory_space>& u_old,
                const ScalarView<typename ExecSpace::memory_space>& p_old) {
-  Kokkos::parallel_for("Isph::StepStart::midpoint", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(int i) {
-    for (int d = 0; d < Dim; ++d) {
-      x_old(i, d) = x(i, d);
-      u_old(i, d) = u(i, d);
-      if (i < n_moving) x(i, d) += half_dt * u(i, d);
-    }
-    p_old(i) = p(i);
-  });
+  Kokkos::parallel_for(
+      "Isph::StepStart::midpoint", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < Dim; ++d) {
+          x_old(i, d) = x(i, d);
+          u_old(i, d) = u(i, d);
+          if (i < n_moving) x(i, d) += half_dt * u(i, d);
+        }
+        p_old(i) = p(i);
+      });
 }
 
 /// Rows 0 ... n - 1 get back what beginStep() saved.
@@ -29,13 +30,14 @@ void restoreStepStart(const ExecSpace& space, int n, const ConstPointView<Dim, t
                       const MultiColumnView<typename ExecSpace::memory_space>& u_old, const ConstScalarView<typename ExecSpace::memory_space>& p_old,
                       const PointView<Dim, typename ExecSpace::memory_space>& x, const PointView<Dim, typename ExecSpace::memory_space>& u,
                       const ScalarView<typename ExecSpace::memory_space>& p) {
-  Kokkos::parallel_for("Isph::StepStart::restore", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(int i) {
-    for (int d = 0; d < Dim; ++d) {
-      x(i, d) = x_old(i, d);
-      u(i, d) = u_old(i, d);
-    }
-    p(i) = p_old(i);
-  });
+  Kokkos::parallel_for(
+      "Isph::StepStart::restore", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < Dim; ++d) {
+          x(i, d) = x_old(i, d);
+          u(i, d) = u_old(i, d);
+        }
+        p(i) = p_old(i);
+      });
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -17,19 +17,27 @@ template <int Dim, class MemSpace> using ConstTensorView = Kokkos::View<const do
 
 namespace Detail {
 template <class T> struct Identity { using type = T; };
-} // namespace Detail
+}  // namespace Detail
 /// A Kokkos::Array argument whose size follows the other arguments' Dim (not deduced from it,
 /// since Kokkos::Array's size is a size_t).
 template <class T, int Dim> using ArrayArg = typename Detail::Identity<Kokkos::Array<T, Dim>>::type;
 
 /// Math in kernels: Kokkos 3.4 keeps it in Kokkos::Experimental (Kokkos 4 moved it to Kokkos).
 namespace Math {
-KOKKOS_INLINE_FUNCTION double sqrt(double x) { return Kokkos::Experimental::sqrt(x); }
-KOKKOS_INLINE_FUNCTION double abs(double x) { return Kokkos::Experimental::fabs(x); }
-KOKKOS_INLINE_FUNCTION double max(double a, double b) { return Kokkos::Experimental::fmax(a, b); }
-} // namespace Math
+KOKKOS_INLINE_FUNCTION double sqrt(double x) {
+  return Kokkos::Experimental::sqrt(x);
+}
+KOKKOS_INLINE_FUNCTION double abs(double x) {
+  return Kokkos::Experimental::fabs(x);
+}
+KOKKOS_INLINE_FUNCTION double max(double a, double b) {
+  return Kokkos::Experimental::fmax(a, b);
+}
+}  // namespace Math
 
 /// Dim x Dim symmetric tensors have this many independent entries (3 in 2D, 6 in 3D).
-template <int Dim> constexpr int symSize() { return Dim * (Dim + 1) / 2; }
+template <int Dim> constexpr int symSize() {
+  return Dim * (Dim + 1) / 2;
+}
 
-} // namespace Isph
+}  // namespace Isph

@@ -44,41 +44,41 @@ template <int Dim, class Kernel> std::vector<double> flatWallFraction(const Kern
 
 /// depth(i) of the fluid rows (rows with kind 0); wall rows keep theirs.
 template <class ExecSpace, int Dim, class Kernel>
-void computeWallDistance(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, const Kernel& w,
-                         WallDistanceMethod method, const Kokkos::View<const int*, typename ExecSpace::memory_space>& kind,
-                         const ConstScalarView<typename ExecSpace::memory_space>& volume,
-                         const ConstPointView<Dim, typename ExecSpace::memory_space>& normal,
+void computeWallDistance(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, const Kernel& w, WallDistanceMethod method,
+                         const Kokkos::View<const int*, typename ExecSpace::memory_space>& kind,
+                         const ConstScalarView<typename ExecSpace::memory_space>& volume, const ConstPointView<Dim, typename ExecSpace::memory_space>& normal,
                          const Kokkos::View<const double*, typename ExecSpace::memory_space>& fraction_table,
                          const ScalarView<typename ExecSpace::memory_space>& depth) {
   const double rc = w.radius();
   const int nt = static_cast<int>(fraction_table.extent(0));
-  Kokkos::parallel_for("Isph::WallDistance", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
-    if (kind(i) != 0) return;
-    bool near_wall = false;
-    double d = rc, psi = volume(i) * w.value(0.0);
-    nb.forPairs(i, [&](size_t, int j, const double (&r)[Dim], double rn) {
-      if (kind(j) == 0) {
-        psi += volume(i) * w.value(rn);
-        return;
-      }
-      near_wall = near_wall || w.value(rn) > 0.0;
-      double nr = 0.0;  // n_j . (x_i - x_j)
-      for (int a = 0; a < Dim; ++a) nr += normal(j, a) * r[a];
-      d = Kokkos::Experimental::fmin(d, nr - depth(j));
-    });
-    if (!near_wall) {
-      depth(i) = rc;
-      return;
-    }
-    if (method == WallDistanceMethod::Holmes) {  // invert the monotone table psi(d)
-      int k = 0;
-      while (k + 2 < nt && fraction_table(k + 1) < psi) ++k;
-      const double lo = fraction_table(k), hi = fraction_table(k + 1);
-      const double t = hi > lo ? Kokkos::Experimental::fmin(Kokkos::Experimental::fmax((psi - lo) / (hi - lo), 0.0), 1.0) : 1.0;
-      d = (k + t) * rc / (nt - 1);
-    }
-    depth(i) = d;
-  });
+  Kokkos::parallel_for(
+      "Isph::WallDistance", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
+        if (kind(i) != 0) return;
+        bool near_wall = false;
+        double d = rc, psi = volume(i) * w.value(0.0);
+        nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
+          if (kind(j) == 0) {
+            psi += volume(i) * w.value(rn);
+            return;
+          }
+          near_wall = near_wall || w.value(rn) > 0.0;
+          double nr = 0.0;  // n_j . (x_i - x_j)
+          for (int a = 0; a < Dim; ++a) nr += normal(j, a) * r[a];
+          d = Kokkos::Experimental::fmin(d, nr - depth(j));
+        });
+        if (!near_wall) {
+          depth(i) = rc;
+          return;
+        }
+        if (method == WallDistanceMethod::Holmes) {  // invert the monotone table psi(d)
+          int k = 0;
+          while (k + 2 < nt && fraction_table(k + 1) < psi) ++k;
+          const double lo = fraction_table(k), hi = fraction_table(k + 1);
+          const double t = hi > lo ? Kokkos::Experimental::fmin(Kokkos::Experimental::fmax((psi - lo) / (hi - lo), 0.0), 1.0) : 1.0;
+          d = (k + t) * rc / (nt - 1);
+        }
+        depth(i) = d;
+      });
 }
 
-} // namespace Isph
+}  // namespace Isph

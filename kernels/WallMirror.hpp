@@ -17,8 +17,8 @@
 namespace Isph {
 
 struct WallMirror {
-  double min_distance;   ///< lower bound of d_i
-  bool per_pair = true;  ///< d_i from j's tangent plane (else the particle's own estimate)
+  double min_distance;          ///< lower bound of d_i
+  bool per_pair = true;         ///< d_i from j's tangent plane (else the particle's own estimate)
   bool boundary_force = false;  ///< slip walls by the continuous boundary force (BoundaryForce.hpp): the Neumann mirror here
 
   /// d_i for the pair (i, j): n_j . r_ij = nr, depth_j, and i's own estimate depth_i.
@@ -33,4 +33,4 @@ struct WallMirror {
   }
 };
 
-} // namespace Isph
+}  // namespace Isph

@@ -14,61 +14,60 @@
 namespace Isph {
 
 template <class ExecSpace, int Dim>
-void foldMirroredWalls(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, int n_fluid,
-                       const WallMirror& mirror, const Kokkos::View<const int*, typename ExecSpace::memory_space>& kind,
-                       const ConstScalarView<typename ExecSpace::memory_space>& depth,
-                       const ConstScalarView<typename ExecSpace::memory_space>& slip,
-                       const ConstPointView<Dim, typename ExecSpace::memory_space>& normal,
-                       const ConstPointView<Dim, typename ExecSpace::memory_space>& u_wall,
-                       const ScalarView<typename ExecSpace::memory_space>& rows,
+void foldMirroredWalls(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, int n_fluid, const WallMirror& mirror,
+                       const Kokkos::View<const int*, typename ExecSpace::memory_space>& kind, const ConstScalarView<typename ExecSpace::memory_space>& depth,
+                       const ConstScalarView<typename ExecSpace::memory_space>& slip, const ConstPointView<Dim, typename ExecSpace::memory_space>& normal,
+                       const ConstPointView<Dim, typename ExecSpace::memory_space>& u_wall, const ScalarView<typename ExecSpace::memory_space>& rows,
                        const PointView<Dim, typename ExecSpace::memory_space>& known) {
-  Kokkos::parallel_for("Isph::FoldMirroredWalls", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
-    double b[Dim] = {};
-    if (i >= n_fluid) {
-      for (size_t k = nb.offset(i); k < nb.offset(i + 1); ++k) rows(k) = 0.0;
-    } else {
-      size_t diag = nb.offset(i);
-      double to_diag = 0.0;
-      for (size_t k = nb.offset(i); k < nb.offset(i + 1); ++k) {
-        const int j = nb.index(k);
-        if (j == i) diag = k;
-        if (kind(j) == 0) continue;
-        double nr = 0.0;  // n_j . (x_i - x_j)
-        for (int a = 0; a < Dim; ++a) nr += normal(j, a) * (nb.x(i, a) - nb.x(j, a));
-        const double alpha = mirror.alpha(mirror.distance(depth(i), nr, depth(j)), depth(j), slip(j));
-        to_diag += rows(k) * alpha;
-        for (int d = 0; d < Dim; ++d) b[d] += rows(k) * (1.0 - alpha) * u_wall(j, d);
-        rows(k) = 0.0;
-      }
-      rows(diag) += to_diag;
-    }
-    for (int d = 0; d < Dim; ++d) known(i, d) = b[d];
-  });
+  Kokkos::parallel_for(
+      "Isph::FoldMirroredWalls", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
+        double b[Dim] = {};
+        if (i >= n_fluid) {
+          for (size_t k = nb.offset(i); k < nb.offset(i + 1); ++k) rows(k) = 0.0;
+        } else {
+          size_t diag = nb.offset(i);
+          double to_diag = 0.0;
+          for (size_t k = nb.offset(i); k < nb.offset(i + 1); ++k) {
+            const int j = nb.index(k);
+            if (j == i) diag = k;
+            if (kind(j) == 0) continue;
+            double nr = 0.0;  // n_j . (x_i - x_j)
+            for (int a = 0; a < Dim; ++a) nr += normal(j, a) * (nb.x(i, a) - nb.x(j, a));
+            const double alpha = mirror.alpha(mirror.distance(depth(i), nr, depth(j)), depth(j), slip(j));
+            to_diag += rows(k) * alpha;
+            for (int d = 0; d < Dim; ++d) b[d] += rows(k) * (1.0 - alpha) * u_wall(j, d);
+            rows(k) = 0.0;
+          }
+          rows(diag) += to_diag;
+        }
+        for (int d = 0; d < Dim; ++d) known(i, d) = b[d];
+      });
 }
 
 template <class ExecSpace, int Dim, class Kernel>
 void shepardWallRows(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, int n_fluid, const Kernel& w,
-                     const Kokkos::View<const int*, typename ExecSpace::memory_space>& kind,
-                     const ConstScalarView<typename ExecSpace::memory_space>& volume, const ScalarView<typename ExecSpace::memory_space>& rows) {
-  Kokkos::parallel_for("Isph::ShepardWallRows", Kokkos::RangePolicy<ExecSpace>(space, n_fluid, nb.n_rows), KOKKOS_LAMBDA(int i) {
-    double fluid = 0.0, all = 0.0;
-    size_t diag = nb.offset(i);
-    nb.forPairs(i, [&](size_t, int j, const double (&)[Dim], double rn) {
-      const double c = w.value(rn) * volume(j);
-      all += c;
-      if (kind(j) == 0) fluid += c;
-    });
-    const bool use_fluid = fluid > 1e-3 * all;
-    const double total = use_fluid ? fluid : all;
-    for (size_t k = nb.offset(i); k < nb.offset(i + 1); ++k) {
-      rows(k) = 0.0;
-      if (nb.index(k) == i) diag = k;
-    }
-    nb.forPairs(i, [&](size_t k, int j, const double (&)[Dim], double rn) {
-      if (!use_fluid || kind(j) == 0) rows(k) = total > 0.0 ? w.value(rn) * volume(j) / total : 0.0;
-    });
-    rows(diag) = -1.0;  // the row reads sum_k s_k (f_k - f_i) = 0 (weights summing to one)
-  });
+                     const Kokkos::View<const int*, typename ExecSpace::memory_space>& kind, const ConstScalarView<typename ExecSpace::memory_space>& volume,
+                     const ScalarView<typename ExecSpace::memory_space>& rows) {
+  Kokkos::parallel_for(
+      "Isph::ShepardWallRows", Kokkos::RangePolicy<ExecSpace>(space, n_fluid, nb.n_rows), KOKKOS_LAMBDA(int i) {
+        double fluid = 0.0, all = 0.0;
+        size_t diag = nb.offset(i);
+        nb.forPairs(i, [&](size_t, int j, const double(&)[Dim], double rn) {
+          const double c = w.value(rn) * volume(j);
+          all += c;
+          if (kind(j) == 0) fluid += c;
+        });
+        const bool use_fluid = fluid > 1e-3 * all;
+        const double total = use_fluid ? fluid : all;
+        for (size_t k = nb.offset(i); k < nb.offset(i + 1); ++k) {
+          rows(k) = 0.0;
+          if (nb.index(k) == i) diag = k;
+        }
+        nb.forPairs(i, [&](size_t k, int j, const double(&)[Dim], double rn) {
+          if (!use_fluid || kind(j) == 0) rows(k) = total > 0.0 ? w.value(rn) * volume(j) / total : 0.0;
+        });
+        rows(diag) = -1.0;  // the row reads sum_k s_k (f_k - f_i) = 0 (weights summing to one)
+      });
 }
 
-} // namespace Isph
+}  // namespace Isph

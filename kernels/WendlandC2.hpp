@@ -8,7 +8,7 @@ namespace Isph {
 template <int Dim> struct WendlandC2 {
   static_assert(Dim == 2 || Dim == 3, "Wendland C2 is defined here for 2D and 3D");
   double h;
-  double c; // normalisation C, so that the integral of W over space is one
+  double c;  // normalisation C, so that the integral of W over space is one
 
   explicit WendlandC2(double h_) : h(h_), c(Dim == 2 ? 7.0 / (4.0 * M_PI * h_ * h_) : 21.0 / (16.0 * M_PI * h_ * h_ * h_)) {}
 
@@ -28,4 +28,4 @@ template <int Dim> struct WendlandC2 {
   }
 };
 
-} // namespace Isph
+}  // namespace Isph

@@ -27,4 +27,4 @@ template <int Dim> struct WendlandC4 {
   }
 };
 
-} // namespace Isph
+}  // namespace Isph

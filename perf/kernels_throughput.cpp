@@ -81,22 +81,22 @@ template <class Space, int Dim> void bench(long long target, int repeats, std::v
   TensorView<Dim, Mem> G("Isph::Bench::G", n), L("Isph::Bench::L", n);
   PointView<Dim, Mem> grad("Isph::Bench::grad", n);
   const auto px = pts.x;
-  Kokkos::parallel_for("Isph::Bench::field", Kokkos::RangePolicy<Space>(space, 0, total), KOKKOS_LAMBDA(int i) {
-    f(i) = Kokkos::Experimental::sin(6.28 * px(i, 0)) * Kokkos::Experimental::cos(6.28 * px(i, 1));
-  });
+  Kokkos::parallel_for(
+      "Isph::Bench::field", Kokkos::RangePolicy<Space>(space, 0, total),
+      KOKKOS_LAMBDA(int i) { f(i) = Kokkos::Experimental::sin(6.28 * px(i, 0)) * Kokkos::Experimental::cos(6.28 * px(i, 1)); });
   const Stat correction = timeIt(repeats, [&] {
     computeVolumes(space, nb, w, V);
     copyToImages(space, pts.source, n, V);
     computeGradientCorrection(space, nb, w, ConstScalarView<Mem>(V), G);
     computeLaplacianCorrection(space, nb, w, ConstScalarView<Mem>(V), ConstTensorView<Dim, Mem>(G), L);
   });
-  const Stat gradient = timeIt(repeats, [&] { correctedGradient(space, nb, w, ConstScalarView<Mem>(V), ConstTensorView<Dim, Mem>(G), ConstScalarView<Mem>(f), grad); });
+  const Stat gradient =
+      timeIt(repeats, [&] { correctedGradient(space, nb, w, ConstScalarView<Mem>(V), ConstTensorView<Dim, Mem>(G), ConstScalarView<Mem>(f), grad); });
   const Stat laplacian = timeIt(repeats, [&] {
     correctedLaplacian(space, nb, w, ConstScalarView<Mem>(V), ConstTensorView<Dim, Mem>(G), ConstTensorView<Dim, Mem>(L), ConstScalarView<Mem>(f), lap);
   });
-  const Stat rows_fill = timeIt(repeats, [&] {
-    laplacianCoefficients(space, nb, w, ConstScalarView<Mem>(V), ConstTensorView<Dim, Mem>(G), ConstTensorView<Dim, Mem>(L), coeff);
-  });
+  const Stat rows_fill =
+      timeIt(repeats, [&] { laplacianCoefficients(space, nb, w, ConstScalarView<Mem>(V), ConstTensorView<Dim, Mem>(G), ConstTensorView<Dim, Mem>(L), coeff); });
   const int threads = Space().concurrency();
   const std::string name = Space::name();
   for (auto& [phase, t] : std::vector<std::pair<std::string, Stat>>{
@@ -107,8 +107,10 @@ template <class Space, int Dim> void bench(long long target, int repeats, std::v
 template <class Space> void benchSpace(const Options& o, std::vector<Row>& rows) {
   for (int dim : o.dims)
     for (long long size : dim == 2 ? o.sizes2 : o.sizes3) {
-      if (dim == 2) bench<Space, 2>(size, o.repeats, rows);
-      else bench<Space, 3>(size, o.repeats, rows);
+      if (dim == 2)
+        bench<Space, 2>(size, o.repeats, rows);
+      else
+        bench<Space, 3>(size, o.repeats, rows);
     }
 }
 
@@ -126,7 +128,7 @@ std::vector<long long> parseSizes(const char* s) {
   return v;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
   Kokkos::ScopeGuard kokkos(argc, argv);
@@ -163,11 +165,11 @@ int main(int argc, char** argv) {
 #ifdef KOKKOS_ENABLE_OPENMP
   benchSpace<Kokkos::OpenMP>(o, rows);
 #endif
-  std::printf("%-8s %3s %3s %9s %11s %-19s %10s %10s %10s %12s %12s\n", "space", "thr", "dim", "particles", "pairs", "phase", "min_s", "median_s",
-              "max_s", "particles/s", "pairs/s");
+  std::printf("%-8s %3s %3s %9s %11s %-19s %10s %10s %10s %12s %12s\n", "space", "thr", "dim", "particles", "pairs", "phase", "min_s", "median_s", "max_s",
+              "particles/s", "pairs/s");
   for (const auto& r : rows)
-    std::printf("%-8s %3d %3d %9lld %11zu %-19s %10.4g %10.4g %10.4g %12.4g %12.4g\n", r.space.c_str(), r.threads, r.dim, r.particles, r.pairs,
-                r.phase.c_str(), r.t.min, r.t.median, r.t.max, r.particles / r.t.median, r.pairs / r.t.median);
+    std::printf("%-8s %3d %3d %9lld %11zu %-19s %10.4g %10.4g %10.4g %12.4g %12.4g\n", r.space.c_str(), r.threads, r.dim, r.particles, r.pairs, r.phase.c_str(),
+                r.t.min, r.t.median, r.t.max, r.particles / r.t.median, r.pairs / r.t.median);
   if (o.yaml) {
     std::printf("benchmark: kernels_throughput\nrepeats: %d\nresults:\n", o.repeats);
     for (const auto& r : rows)

@@ -45,4 +45,4 @@ struct AbcFlow {
   double speed() const { return Kokkos::Experimental::fabs(A) + Kokkos::Experimental::fabs(B) + Kokkos::Experimental::fabs(C); }
 };
 
-} // namespace Isph
+}  // namespace Isph

@@ -86,4 +86,4 @@ struct DuctStartup {
   }
 };
 
-} // namespace Isph
+}  // namespace Isph

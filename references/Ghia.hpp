@@ -33,4 +33,4 @@ inline const Table* table(int reynolds) {
   return nullptr;
 }
 
-} // namespace Isph::Ghia
+}  // namespace Isph::Ghia

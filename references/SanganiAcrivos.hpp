@@ -18,4 +18,4 @@ inline double dragAt(double c) {
   return ref;
 }
 
-} // namespace Isph::SanganiAcrivos
+}  // namespace Isph::SanganiAcrivos

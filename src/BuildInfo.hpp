@@ -12,4 +12,4 @@ struct BuildInfo {
   /// git, compiler, flags, Kokkos backend and threads, Trilinos, MPI ranks.
   static void describe(YamlNode& node, int ranks);
 };
-} // namespace Isph
+}  // namespace Isph

@@ -30,7 +30,7 @@ template <class T> std::vector<T> readAttribute(hid_t file, const char* name, hi
   H5Aclose(a);
   return v;
 }
-} // namespace
+}  // namespace
 
 void writeCheckpointFile(MPI_Comm comm, const std::string& path, const CheckpointHeader& h, const CheckpointData& d) {
   int rank = 0, ranks = 1;
@@ -124,4 +124,4 @@ CheckpointHeader readCheckpointFile(MPI_Comm comm, const std::string& path, Chec
   return h;
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -21,7 +21,7 @@ struct CheckpointData {
   std::vector<double> x, u, p;
   std::vector<long long> gid;
   std::vector<int> kind;
-  bool walls = false;                     ///< the wall fields below are present
+  bool walls = false;                               ///< the wall fields below are present
   std::vector<double> depth, slip, normal, volume;  ///< volume: walls keep their lattice volume
 };
 
@@ -111,4 +111,4 @@ template <int Dim> Particles<Dim> particlesFromCheckpoint(const CheckpointData& 
   return P;
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -34,4 +34,4 @@ template <class E> std::string choiceName(E e, const Choices<E>& options) {
   return "?";
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -9,4 +9,4 @@ namespace Isph {
 using GO = Tpetra::Details::DefaultTypes::global_ordinal_type;  ///< == Tpetra::Map<>::global_ordinal_type
 using ExecSpace = Tpetra::Details::DefaultTypes::execution_space;
 using MemSpace = ExecSpace::memory_space;
-} // namespace Isph
+}  // namespace Isph

@@ -40,16 +40,14 @@ std::vector<std::string> keysOf(const Teuchos::ParameterList& l) {
   return k;
 }
 
-void resolveInto(const Teuchos::ParameterList& user, Teuchos::ParameterList& out, const std::string& prefix,
-                 const std::vector<std::string>& free_sublists) {
+void resolveInto(const Teuchos::ParameterList& user, Teuchos::ParameterList& out, const std::string& prefix, const std::vector<std::string>& free_sublists) {
   for (auto it = user.begin(); it != user.end(); ++it) {
     const std::string& name = user.name(it);
     const std::string key = prefix + name;
     const Teuchos::ParameterEntry& got = user.entry(it);
     if (!out.isParameter(name)) {
       const std::string near = closestMatch(name, keysOf(out));
-      throw DeckError("unknown key '" + key + "'" + (near.empty() ? "" : " (did you mean '" + prefix + near + "'?)") +
-                      "; run isph --help for the valid keys");
+      throw DeckError("unknown key '" + key + "'" + (near.empty() ? "" : " (did you mean '" + prefix + near + "'?)") + "; run isph --help for the valid keys");
     }
     Teuchos::ParameterEntry& want = out.getEntry(name);
     if (want.isList()) {
@@ -89,7 +87,7 @@ template <class T> T parseNumber(const std::string& key, const std::string& text
   return v;
 }
 
-} // namespace
+}  // namespace
 
 std::string closestMatch(const std::string& word, const std::vector<std::string>& options) {
   std::string best;
@@ -138,8 +136,7 @@ Teuchos::ParameterList parseDeckText(const std::string& text, const std::string&
   }
 }
 
-Teuchos::ParameterList resolveDeck(const Teuchos::ParameterList& user, const Teuchos::ParameterList& valid,
-                                   const std::vector<std::string>& free_sublists) {
+Teuchos::ParameterList resolveDeck(const Teuchos::ParameterList& user, const Teuchos::ParameterList& valid, const std::vector<std::string>& free_sublists) {
   Teuchos::ParameterList out(valid);
   resolveInto(user, out, "", free_sublists);
   return out;
@@ -182,12 +179,16 @@ void applySetting(Teuchos::ParameterList& deck, const std::string& assignment, c
       const std::string rest = key.substr(dot + 1);
       char* end = nullptr;
       const long l = std::strtol(text.c_str(), &end, 10);
-      if (!text.empty() && *end == '\0') list->set(rest, static_cast<int>(l));
+      if (!text.empty() && *end == '\0')
+        list->set(rest, static_cast<int>(l));
       else {
         const double d = std::strtod(text.c_str(), &end);
-        if (!text.empty() && *end == '\0') list->set(rest, d);
-        else if (text == "true" || text == "false") list->set(rest, text == "true");
-        else list->set(rest, text);
+        if (!text.empty() && *end == '\0')
+          list->set(rest, d);
+        else if (text == "true" || text == "false")
+          list->set(rest, text == "true");
+        else
+          list->set(rest, text);
       }
       return;
     }
@@ -221,4 +222,4 @@ std::string describeDeck(const Teuchos::ParameterList& valid, const std::string&
   return s.str();
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -23,8 +23,7 @@ Teuchos::ParameterList parseDeckText(const std::string& text, const std::string&
 /// Checks `user` against `valid` (unknown keys with the closest valid one suggested, types,
 /// sublists) and returns the valid list with the user's values in place of the defaults.
 /// Sublists of `valid` named in `free_sublists` (e.g. "Belos", "MueLu") are taken as given.
-Teuchos::ParameterList resolveDeck(const Teuchos::ParameterList& user, const Teuchos::ParameterList& valid,
-                                   const std::vector<std::string>& free_sublists = {});
+Teuchos::ParameterList resolveDeck(const Teuchos::ParameterList& user, const Teuchos::ParameterList& valid, const std::vector<std::string>& free_sublists = {});
 
 /// Applies "a.b.c=value" to a resolved deck: the key must exist; the value is parsed as the
 /// type the key has.
@@ -39,4 +38,4 @@ std::string describeDeck(const Teuchos::ParameterList& valid, const std::string&
 /// Closest of `options` to `word` by edit distance ("" if none is close).
 std::string closestMatch(const std::string& word, const std::vector<std::string>& options);
 
-} // namespace Isph
+}  // namespace Isph

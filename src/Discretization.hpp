@@ -46,8 +46,8 @@ public:
     if (walls_) {
       const auto kind = P.kind;
       int nf = 0;
-      Kokkos::parallel_reduce("Isph::Discretization::countFluid", Kokkos::RangePolicy<ExecSpace>(0, P.n_owned),
-                              KOKKOS_LAMBDA(int i, int& a) { a += kind(i) == 0 ? 1 : 0; }, nf);
+      Kokkos::parallel_reduce(
+          "Isph::Discretization::countFluid", Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i, int& a) { a += kind(i) == 0 ? 1 : 0; }, nf);
       n_fluid_ = nf;  // fluid ids precede wall ids: the owned fluid rows are 0 ... nf - 1
       halo_.update(P.depth);
       halo_.update(P.slip);
@@ -142,4 +142,4 @@ private:
   TensorView<Dim, MemSpace> G_, L_;
 };
 
-} // namespace Isph
+}  // namespace Isph

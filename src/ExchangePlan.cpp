@@ -34,8 +34,8 @@ void ExchangePlan::backward(const void* recv_shaped, void* send_shaped, std::siz
   run(recv_shaped, recv_rank_, recv_offset_, send_shaped, send_rank_, send_offset_, item_bytes);
 }
 
-void ExchangePlan::run(const void* out, const std::vector<int>& out_rank, const std::vector<int>& out_offset, void* in,
-                       const std::vector<int>& in_rank, const std::vector<int>& in_offset, std::size_t item_bytes) const {
+void ExchangePlan::run(const void* out, const std::vector<int>& out_rank, const std::vector<int>& out_offset, void* in, const std::vector<int>& in_rank,
+                       const std::vector<int>& in_offset, std::size_t item_bytes) const {
   constexpr int tag = 7301;
   const auto bytes = [&](int items) {
     const std::size_t b = static_cast<std::size_t>(items) * item_bytes;
@@ -44,12 +44,11 @@ void ExchangePlan::run(const void* out, const std::vector<int>& out_rank, const 
   };
   std::size_t r = 0;
   for (std::size_t k = 0; k < in_rank.size(); ++k)
-    MPI_Irecv(static_cast<char*>(in) + in_offset[k] * item_bytes, bytes(in_offset[k + 1] - in_offset[k]), MPI_BYTE, in_rank[k], tag, comm_,
-              &requests_[r++]);
+    MPI_Irecv(static_cast<char*>(in) + in_offset[k] * item_bytes, bytes(in_offset[k + 1] - in_offset[k]), MPI_BYTE, in_rank[k], tag, comm_, &requests_[r++]);
   for (std::size_t k = 0; k < out_rank.size(); ++k)
-    MPI_Isend(static_cast<const char*>(out) + out_offset[k] * item_bytes, bytes(out_offset[k + 1] - out_offset[k]), MPI_BYTE, out_rank[k], tag,
-              comm_, &requests_[r++]);
+    MPI_Isend(static_cast<const char*>(out) + out_offset[k] * item_bytes, bytes(out_offset[k + 1] - out_offset[k]), MPI_BYTE, out_rank[k], tag, comm_,
+              &requests_[r++]);
   MPI_Waitall(static_cast<int>(r), requests_.data(), MPI_STATUSES_IGNORE);
 }
 
-} // namespace Isph
+}  // namespace Isph

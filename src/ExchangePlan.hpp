@@ -37,4 +37,4 @@ private:
   mutable std::vector<MPI_Request> requests_;
 };
 
-} // namespace Isph
+}  // namespace Isph

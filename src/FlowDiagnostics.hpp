@@ -40,8 +40,8 @@ template <int Dim, class Flow> FlowErrors flowErrors(MPI_Comm comm, const Partic
 /// Mean kinetic energy per unit mass of the fluid particles (equal weights) and whether it and
 /// the pressure are finite.
 template <int Dim> std::pair<double, bool> fluidHealth(MPI_Comm comm, const Particles<Dim>& P) {
-  ReferenceErrorSums s = fluidEnergySums(ExecSpace(), P.n_owned, ConstPointView<Dim, MemSpace>(P.u), ConstScalarView<MemSpace>(P.p),
-                                         Kokkos::View<const int*, MemSpace>(P.kind));
+  ReferenceErrorSums s =
+      fluidEnergySums(ExecSpace(), P.n_owned, ConstPointView<Dim, MemSpace>(P.u), ConstScalarView<MemSpace>(P.p), Kokkos::View<const int*, MemSpace>(P.kind));
   MPI_Allreduce(MPI_IN_PLACE, &s, ReferenceErrorSums::n, MPI_DOUBLE, MPI_SUM, comm);
   return {s.ke / s.count, std::isfinite(s.ke) && std::isfinite(s.p)};
 }
@@ -62,11 +62,11 @@ void probeComponent(MPI_Comm comm, const Particles<2>& P, const Kernel& w, const
 
 /// {sum V u_c, sum V} over the fluid particles of all ranks.
 template <int Dim> std::pair<double, double> fluidFlux(MPI_Comm comm, const Particles<Dim>& P, int c) {
-  const auto s = fluidFlux(ExecSpace(), P.n_owned, c, ConstPointView<Dim, MemSpace>(P.u), ConstScalarView<MemSpace>(P.volume),
-                           Kokkos::View<const int*, MemSpace>(P.kind));
+  const auto s =
+      fluidFlux(ExecSpace(), P.n_owned, c, ConstPointView<Dim, MemSpace>(P.u), ConstScalarView<MemSpace>(P.volume), Kokkos::View<const int*, MemSpace>(P.kind));
   double sums[2] = {s.first, s.second};
   MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, comm);
   return {sums[0], sums[1]};
 }
 
-} // namespace Isph
+}  // namespace Isph

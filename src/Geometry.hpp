@@ -100,8 +100,10 @@ public:
         bool skip = false;
         for (int d = 0; d < Dim; ++d) {
           int c = home[d] + Box<Dim>::shiftComponent(code, d);
-          if (box_.periodic[d]) c = (c % cells_[d] + cells_[d]) % cells_[d];
-          else if (c < 0 || c >= cells_[d]) skip = true;
+          if (box_.periodic[d])
+            c = (c % cells_[d] + cells_[d]) % cells_[d];
+          else if (c < 0 || c >= cells_[d])
+            skip = true;
           cell += c * stride;
           stride *= cells_[d];
         }
@@ -199,4 +201,4 @@ private:
   Kokkos::View<const int*, MemSpace> always_, bin_offsets_, bin_members_;
 };
 
-} // namespace Isph
+}  // namespace Isph

@@ -70,10 +70,10 @@ template <int Dim> NeighborList<MemSpace> Halo<Dim>::build(Particles<Dim>& P, do
     for (int d = 0; d < Dim; ++d) {
       double lo = std::numeric_limits<double>::max(), hi = -std::numeric_limits<double>::max();
       const auto x = P.x;
-      Kokkos::parallel_reduce("Isph::Halo::bounds", Policy(0, n), KOKKOS_LAMBDA(int i, double& m) { m = x(i, d) < m ? x(i, d) : m; },
-                              Kokkos::Min<double>(lo));
-      Kokkos::parallel_reduce("Isph::Halo::bounds", Policy(0, n), KOKKOS_LAMBDA(int i, double& m) { m = x(i, d) > m ? x(i, d) : m; },
-                              Kokkos::Max<double>(hi));
+      Kokkos::parallel_reduce(
+          "Isph::Halo::bounds", Policy(0, n), KOKKOS_LAMBDA(int i, double& m) { m = x(i, d) < m ? x(i, d) : m; }, Kokkos::Min<double>(lo));
+      Kokkos::parallel_reduce(
+          "Isph::Halo::bounds", Policy(0, n), KOKKOS_LAMBDA(int i, double& m) { m = x(i, d) > m ? x(i, d) : m; }, Kokkos::Max<double>(hi));
       mine[d] = lo;
       mine[Dim + d] = hi;
     }
@@ -115,10 +115,11 @@ template <int Dim> NeighborList<MemSpace> Halo<Dim>::build(Particles<Dim>& P, do
   for (int q = 0, off = 0; q < nranks_; off += send_count[q], ++q) {
     if (send_count[q] == 0) continue;
     const auto si = selections[q].index, ss = selections[q].shift;
-    Kokkos::parallel_for("Isph::Halo::gather", Policy(0, send_count[q]), KOKKOS_LAMBDA(int k) {
-      cand_index(off + k) = si(k);
-      cand_shift(off + k) = ss(k);
-    });
+    Kokkos::parallel_for(
+        "Isph::Halo::gather", Policy(0, send_count[q]), KOKKOS_LAMBDA(int k) {
+          cand_index(off + k) = si(k);
+          cand_shift(off + k) = ss(k);
+        });
   }
 
   // 3. send the candidates (shifted positions, ids) and append them after the owned particles
@@ -131,13 +132,14 @@ template <int Dim> NeighborList<MemSpace> Halo<Dim>::build(Particles<Dim>& P, do
     const auto gid = P.gid;
     const auto kind = P.kind;
     const Box<Dim> box = box_;
-    Kokkos::parallel_for("Isph::Halo::packCandidates", Policy(0, total_send), KOKKOS_LAMBDA(int k) {
-      const int i = cand_index(k), s = cand_shift(k);
-      for (int d = 0; d < Dim; ++d) out(k).x[d] = box.shifted(x(i, d), s, d);
-      out(k).gid = gid(i);
-      out(k).kind = kind(i);
-      out(k).shift = s;
-    });
+    Kokkos::parallel_for(
+        "Isph::Halo::packCandidates", Policy(0, total_send), KOKKOS_LAMBDA(int k) {
+          const int i = cand_index(k), s = cand_shift(k);
+          for (int d = 0; d < Dim; ++d) out(k).x[d] = box.shifted(x(i, d), s, d);
+          out(k).gid = gid(i);
+          out(k).kind = kind(i);
+          out(k).shift = s;
+        });
     Kokkos::fence();
   }
   cand_plan.forward(out.data(), in.data(), sizeof(GhostRecord));
@@ -150,12 +152,13 @@ template <int Dim> NeighborList<MemSpace> Halo<Dim>::build(Particles<Dim>& P, do
     const auto x = P.x;
     const auto gid = P.gid;
     const auto kind = P.kind, owner = P.owner;
-    Kokkos::parallel_for("Isph::Halo::appendCandidates", Policy(0, m), KOKKOS_LAMBDA(int k) {
-      for (int d = 0; d < Dim; ++d) x(n + k, d) = in(k).x[d];
-      gid(n + k) = in(k).gid;
-      kind(n + k) = in(k).kind;
-      owner(n + k) = from(k);
-    });
+    Kokkos::parallel_for(
+        "Isph::Halo::appendCandidates", Policy(0, m), KOKKOS_LAMBDA(int k) {
+          for (int d = 0; d < Dim; ++d) x(n + k, d) = in(k).x[d];
+          gid(n + k) = in(k).gid;
+          kind(n + k) = in(k).kind;
+          owner(n + k) = from(k);
+        });
   }
 
   // 4. the neighbour list decides which candidates are needed; tell their senders
@@ -163,10 +166,11 @@ template <int Dim> NeighborList<MemSpace> Halo<Dim>::build(Particles<Dim>& P, do
   Kokkos::View<int*, MemSpace> used("Isph::Halo::used", m + 1);
   {
     const auto index = list.index;
-    Kokkos::parallel_for("Isph::Halo::markUsed", Policy(0, static_cast<int>(list.numPairs())), KOKKOS_LAMBDA(int k) {
-      const int j = index(k);
-      if (j >= n) Kokkos::atomic_increment(&used(j - n));
-    });
+    Kokkos::parallel_for(
+        "Isph::Halo::markUsed", Policy(0, static_cast<int>(list.numPairs())), KOKKOS_LAMBDA(int k) {
+          const int j = index(k);
+          if (j >= n) Kokkos::atomic_increment(&used(j - n));
+        });
   }
   Kokkos::View<int*, MemSpace> keep(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Halo::keep"), total_send);
   Kokkos::fence();
@@ -175,11 +179,14 @@ template <int Dim> NeighborList<MemSpace> Halo<Dim>::build(Particles<Dim>& P, do
   // 5. compact both sides, preserving order: (owner, gid, image) on the receiving side
   int kept = 0;
   Kokkos::View<int*, MemSpace> new_pos(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Halo::newPos"), m + 1);
-  Kokkos::parallel_scan("Isph::Halo::compactScan", Policy(0, m + 1), KOKKOS_LAMBDA(int k, int& sum, bool final) {
-    const int c = k < m && used(k) > 0 ? 1 : 0;
-    if (final) new_pos(k) = sum;
-    sum += c;
-  }, kept);
+  Kokkos::parallel_scan(
+      "Isph::Halo::compactScan", Policy(0, m + 1),
+      KOKKOS_LAMBDA(int k, int& sum, bool final) {
+        const int c = k < m && used(k) > 0 ? 1 : 0;
+        if (final) new_pos(k) = sum;
+        sum += c;
+      },
+      kept);
   {
     Kokkos::View<GhostRecord*, MemSpace> tmp(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Halo::compact"), kept);
     Kokkos::View<int*, MemSpace> tmp_owner(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Halo::compactOwner"), kept);
@@ -188,23 +195,26 @@ template <int Dim> NeighborList<MemSpace> Halo<Dim>::build(Particles<Dim>& P, do
     const auto x = P.x;
     const auto gid = P.gid;
     const auto kind = P.kind, owner = P.owner;
-    Kokkos::parallel_for("Isph::Halo::compactCopy", Policy(0, m), KOKKOS_LAMBDA(int k) {
-      if (used(k) == 0) return;
-      tmp(new_pos(k)) = in(k);
-      tmp_owner(new_pos(k)) = owner(n + k);
-    });
-    Kokkos::parallel_for("Isph::Halo::compactStore", Policy(0, kept), KOKKOS_LAMBDA(int k) {
-      for (int d = 0; d < Dim; ++d) x(n + k, d) = tmp(k).x[d];
-      gid(n + k) = tmp(k).gid;
-      kind(n + k) = tmp(k).kind;
-      owner(n + k) = tmp_owner(k);
-      shift(k) = tmp(k).shift;
-    });
+    Kokkos::parallel_for(
+        "Isph::Halo::compactCopy", Policy(0, m), KOKKOS_LAMBDA(int k) {
+          if (used(k) == 0) return;
+          tmp(new_pos(k)) = in(k);
+          tmp_owner(new_pos(k)) = owner(n + k);
+        });
+    Kokkos::parallel_for(
+        "Isph::Halo::compactStore", Policy(0, kept), KOKKOS_LAMBDA(int k) {
+          for (int d = 0; d < Dim; ++d) x(n + k, d) = tmp(k).x[d];
+          gid(n + k) = tmp(k).gid;
+          kind(n + k) = tmp(k).kind;
+          owner(n + k) = tmp_owner(k);
+          shift(k) = tmp(k).shift;
+        });
     const auto index = list.index;
-    Kokkos::parallel_for("Isph::Halo::remap", Policy(0, static_cast<int>(list.numPairs())), KOKKOS_LAMBDA(int k) {
-      const int j = index(k);
-      if (j >= n) index(k) = n + new_pos(j - n);
-    });
+    Kokkos::parallel_for(
+        "Isph::Halo::remap", Policy(0, static_cast<int>(list.numPairs())), KOKKOS_LAMBDA(int k) {
+          const int j = index(k);
+          if (j >= n) index(k) = n + new_pos(j - n);
+        });
   }
   // the sender keeps what its receivers used, per destination
   auto keep_host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), keep);
@@ -217,20 +227,24 @@ template <int Dim> NeighborList<MemSpace> Halo<Dim>::build(Particles<Dim>& P, do
   }
   int total_kept = 0;
   Kokkos::View<int*, MemSpace> keep_pos(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Halo::keepPos"), total_send + 1);
-  Kokkos::parallel_scan("Isph::Halo::keepScan", Policy(0, total_send + 1), KOKKOS_LAMBDA(int k, int& sum, bool final) {
-    const int c = k < total_send && keep(k) > 0 ? 1 : 0;
-    if (final) keep_pos(k) = sum;
-    sum += c;
-  }, total_kept);
+  Kokkos::parallel_scan(
+      "Isph::Halo::keepScan", Policy(0, total_send + 1),
+      KOKKOS_LAMBDA(int k, int& sum, bool final) {
+        const int c = k < total_send && keep(k) > 0 ? 1 : 0;
+        if (final) keep_pos(k) = sum;
+        sum += c;
+      },
+      total_kept);
   send_index_ = Kokkos::View<int*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Halo::sendIndex"), total_kept);
   send_shift_ = Kokkos::View<int*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Halo::sendShift"), total_kept);
   {
     const auto si = send_index_, ss = send_shift_;
-    Kokkos::parallel_for("Isph::Halo::keepCopy", Policy(0, total_send), KOKKOS_LAMBDA(int k) {
-      if (keep(k) == 0) return;
-      si(keep_pos(k)) = cand_index(k);
-      ss(keep_pos(k)) = cand_shift(k);
-    });
+    Kokkos::parallel_for(
+        "Isph::Halo::keepCopy", Policy(0, total_send), KOKKOS_LAMBDA(int k) {
+          if (keep(k) == 0) return;
+          si(keep_pos(k)) = cand_index(k);
+          ss(keep_pos(k)) = cand_shift(k);
+        });
   }
   plan_ = ExchangePlan(comm_, kept_count);
   if (plan_.numRecv() != kept) throw std::logic_error("Isph::Halo: senders and receivers disagree on the ghosts kept");
@@ -247,14 +261,16 @@ template <int Dim> void Halo<Dim>::update(const PointView<Dim, MemSpace>& f, boo
   const auto si = send_index_, ss = send_shift_;
   const auto sb = send_buf_, rb = recv_buf_;
   const Box<Dim> box = box_;
-  Kokkos::parallel_for("Isph::Halo::packVector", Policy(0, plan_.numSend()), KOKKOS_LAMBDA(int k) {
-    for (int d = 0; d < Dim; ++d) sb(Dim * k + d) = is_position ? box.shifted(f(si(k), d), ss(k), d) : f(si(k), d);
-  });
+  Kokkos::parallel_for(
+      "Isph::Halo::packVector", Policy(0, plan_.numSend()), KOKKOS_LAMBDA(int k) {
+        for (int d = 0; d < Dim; ++d) sb(Dim * k + d) = is_position ? box.shifted(f(si(k), d), ss(k), d) : f(si(k), d);
+      });
   Kokkos::fence();
   plan_.forward(sb.data(), rb.data(), Dim * sizeof(double));
-  Kokkos::parallel_for("Isph::Halo::unpackVector", Policy(0, plan_.numRecv()), KOKKOS_LAMBDA(int k) {
-    for (int d = 0; d < Dim; ++d) f(n + k, d) = rb(Dim * k + d);
-  });
+  Kokkos::parallel_for(
+      "Isph::Halo::unpackVector", Policy(0, plan_.numRecv()), KOKKOS_LAMBDA(int k) {
+        for (int d = 0; d < Dim; ++d) f(n + k, d) = rb(Dim * k + d);
+      });
   Kokkos::fence();
 }
 
@@ -263,11 +279,13 @@ template <int Dim> void Halo<Dim>::update(const ScalarView<MemSpace>& f) const {
   const int n = n_owned_;
   const auto si = send_index_;
   const auto sb = send_buf_, rb = recv_buf_;
-  Kokkos::parallel_for("Isph::Halo::packScalar", Policy(0, plan_.numSend()), KOKKOS_LAMBDA(int k) { sb(k) = f(si(k)); });
+  Kokkos::parallel_for(
+      "Isph::Halo::packScalar", Policy(0, plan_.numSend()), KOKKOS_LAMBDA(int k) { sb(k) = f(si(k)); });
   Kokkos::fence();
   plan_.forward(sb.data(), rb.data(), sizeof(double));
-  Kokkos::parallel_for("Isph::Halo::unpackScalar", Policy(0, plan_.numRecv()), KOKKOS_LAMBDA(int k) { f(n + k) = rb(k); });
+  Kokkos::parallel_for(
+      "Isph::Halo::unpackScalar", Policy(0, plan_.numRecv()), KOKKOS_LAMBDA(int k) { f(n + k) = rb(k); });
   Kokkos::fence();
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -15,7 +15,7 @@ hid_t collectiveAccess(MPI_Comm comm) {
   H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
   return fapl;
 }
-} // namespace
+}  // namespace
 
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw std::runtime_error("HDF5: " + what + " failed");
@@ -70,4 +70,4 @@ hid_t openCollective(MPI_Comm comm, const std::string& path) {
   return file;
 }
 
-} // namespace Isph::Hdf5
+}  // namespace Isph::Hdf5

@@ -17,4 +17,4 @@ void readRows(hid_t file, const char* name, hid_t type, void* data, long long of
 hid_t createCollective(MPI_Comm comm, const std::string& path);
 hid_t openCollective(MPI_Comm comm, const std::string& path);
 
-} // namespace Isph::Hdf5
+}  // namespace Isph::Hdf5

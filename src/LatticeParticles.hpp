@@ -32,19 +32,20 @@ Particles<Dim> makeLatticeParticles(MPI_Comm comm, const Box<Dim>& box, const Ko
   const auto gid = P.gid;
   const auto kind = P.kind, owner = P.owner;
   const bool blocks = layout == InitialLayout::Blocks;
-  Kokkos::parallel_for("Isph::LatticeParticles", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
-    const GO g = blocks ? static_cast<GO>(first + i) : static_cast<GO>(i) * size + rank;
-    for (int d = 0; d < Dim; ++d) {
-      x(i, d) = latticeCoordinate<Dim>(box, m, chi, seed, g, d);
-      u(i, d) = 0.0;
-    }
-    p(i) = 0.0;
-    V(i) = 0.0;
-    gid(i) = g;
-    kind(i) = static_cast<int>(Kind::Fluid);
-    owner(i) = rank;
-  });
+  Kokkos::parallel_for(
+      "Isph::LatticeParticles", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+        const GO g = blocks ? static_cast<GO>(first + i) : static_cast<GO>(i) * size + rank;
+        for (int d = 0; d < Dim; ++d) {
+          x(i, d) = latticeCoordinate<Dim>(box, m, chi, seed, g, d);
+          u(i, d) = 0.0;
+        }
+        p(i) = 0.0;
+        V(i) = 0.0;
+        gid(i) = g;
+        kind(i) = static_cast<int>(Kind::Fluid);
+        owner(i) = rank;
+      });
   return P;
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -38,16 +38,18 @@ static_assert(std::is_same<MemSpace, map_t::device_type::memory_space>::value, "
 void copyIn(const ColumnsView& from, mv_t& to) {
   auto v = to.getLocalViewDevice(Tpetra::Access::OverwriteAll);
   const int n = static_cast<int>(from.extent(0)), m = static_cast<int>(from.extent(1));
-  Kokkos::parallel_for("Isph::LinearSystems::copyIn", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
-    for (int c = 0; c < m; ++c) v(i, c) = from(i, c);
-  });
+  Kokkos::parallel_for(
+      "Isph::LinearSystems::copyIn", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+        for (int c = 0; c < m; ++c) v(i, c) = from(i, c);
+      });
 }
 void copyOut(const mv_t& from, const ColumnsView& to) {
   auto v = from.getLocalViewDevice(Tpetra::Access::ReadOnly);
   const int n = static_cast<int>(to.extent(0)), m = static_cast<int>(to.extent(1));
-  Kokkos::parallel_for("Isph::LinearSystems::copyOut", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
-    for (int c = 0; c < m; ++c) to(i, c) = v(i, c);
-  });
+  Kokkos::parallel_for(
+      "Isph::LinearSystems::copyOut", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+        for (int c = 0; c < m; ++c) to(i, c) = v(i, c);
+      });
 }
 
 struct System {
@@ -122,14 +124,15 @@ struct System {
     return s;
   }
 };
-} // namespace
+}  // namespace
 
 const Choices<KrylovSolver>& krylovSolvers() {
   static const Choices<KrylovSolver> c{{"GMRES", KrylovSolver::GMRES}, {"CG", KrylovSolver::CG}};
   return c;
 }
 const Choices<PreconditionerReuse>& preconditionerReuses() {
-  static const Choices<PreconditionerReuse> c{{"refresh", PreconditionerReuse::Refresh}, {"keep", PreconditionerReuse::Keep}, {"rebuild", PreconditionerReuse::Rebuild}};
+  static const Choices<PreconditionerReuse> c{
+      {"refresh", PreconditionerReuse::Refresh}, {"keep", PreconditionerReuse::Keep}, {"rebuild", PreconditionerReuse::Rebuild}};
   return c;
 }
 
@@ -192,8 +195,8 @@ void LinearSystems::setPattern(const MatrixPattern& pattern, const ColumnsView& 
 namespace {
 /// values(slot k) = scale * rows(k); then the diagonal gets + shift + relative_shift |diagonal|;
 /// the pinned row becomes identity.
-void fillValues(matrix_t& A, const MatrixPattern& p, const Kokkos::View<const double*, MemSpace>& rows, double scale, double shift,
-                double relative_shift, int pin) {
+void fillValues(matrix_t& A, const MatrixPattern& p, const Kokkos::View<const double*, MemSpace>& rows, double scale, double shift, double relative_shift,
+                int pin) {
   A.resumeFill();
   {
     auto local = A.getLocalMatrixDevice();
@@ -201,18 +204,19 @@ void fillValues(matrix_t& A, const MatrixPattern& p, const Kokkos::View<const do
     const auto slot = p.slot;
     const auto diag = p.diag;
     const auto row_map = p.row_map;
-    Kokkos::parallel_for("Isph::LinearSystems::fill", Kokkos::RangePolicy<ExecSpace>(0, p.n_rows), KOKKOS_LAMBDA(int i) {
-      for (size_t k = row_map(i); k < row_map(i + 1); ++k) values(slot(k)) = i == pin ? 0.0 : scale * rows(k);
-      const double a = values(diag(i));
-      values(diag(i)) += i == pin ? 1.0 : shift + relative_shift * (a < 0 ? -a : a);
-    });
+    Kokkos::parallel_for(
+        "Isph::LinearSystems::fill", Kokkos::RangePolicy<ExecSpace>(0, p.n_rows), KOKKOS_LAMBDA(int i) {
+          for (size_t k = row_map(i); k < row_map(i + 1); ++k) values(slot(k)) = i == pin ? 0.0 : scale * rows(k);
+          const double a = values(diag(i));
+          values(diag(i)) += i == pin ? 1.0 : shift + relative_shift * (a < 0 ? -a : a);
+        });
     Kokkos::fence();
   }
   auto params = Teuchos::parameterList();
   params->set("No Nonlocal Changes", true);
   A.fillComplete(params);
 }
-} // namespace
+}  // namespace
 
 void LinearSystems::fillHelmholtz(const Kokkos::View<const double*, MemSpace>& rows, double c) {
   fillValues(*impl_->helmholtz.A, impl_->pattern, rows, -c, 1.0, 0.0, -1);
@@ -236,14 +240,17 @@ void LinearSystems::applyHelmholtz(const ColumnsView& x, const ColumnsView& y) {
   copyOut(*s.b, y);
 }
 
-SolveStats LinearSystems::solveHelmholtz(const ColumnsView& b, const ColumnsView& x) { return impl_->helmholtz.solve(b, x, impl_->coordinates); }
+SolveStats LinearSystems::solveHelmholtz(const ColumnsView& b, const ColumnsView& x) {
+  return impl_->helmholtz.solve(b, x, impl_->coordinates);
+}
 
 SolveStats LinearSystems::solvePoisson(const ColumnsView& b, const ColumnsView& x) {
   if (null_space_.kind == NullSpaceTreatment::Kind::Pin && null_space_.pin_row >= 0) {  // the pinned row's equation is delta p = 0
     const int pin = null_space_.pin_row;
-    Kokkos::parallel_for("Isph::LinearSystems::pin", Kokkos::RangePolicy<ExecSpace>(0, 1), KOKKOS_LAMBDA(int) {
-      for (size_t c = 0; c < b.extent(1); ++c) b(pin, c) = 0.0;
-    });
+    Kokkos::parallel_for(
+        "Isph::LinearSystems::pin", Kokkos::RangePolicy<ExecSpace>(0, 1), KOKKOS_LAMBDA(int) {
+          for (size_t c = 0; c < b.extent(1); ++c) b(pin, c) = 0.0;
+        });
   }
   return impl_->poisson.solve(b, x, impl_->coordinates);
 }
@@ -261,9 +268,13 @@ std::vector<std::pair<double, double>> levels(const Teuchos::RCP<prec_t>& M) {
   }
   return out;
 }
-} // namespace
+}  // namespace
 
-std::vector<std::pair<double, double>> LinearSystems::helmholtzLevels() const { return levels(impl_->helmholtz.M); }
-std::vector<std::pair<double, double>> LinearSystems::poissonLevels() const { return levels(impl_->poisson.M); }
+std::vector<std::pair<double, double>> LinearSystems::helmholtzLevels() const {
+  return levels(impl_->helmholtz.M);
+}
+std::vector<std::pair<double, double>> LinearSystems::poissonLevels() const {
+  return levels(impl_->poisson.M);
+}
 
-} // namespace Isph
+}  // namespace Isph

@@ -107,4 +107,4 @@ private:
   NullSpaceTreatment null_space_;
 };
 
-} // namespace Isph
+}  // namespace Isph

@@ -11,13 +11,13 @@
 namespace Isph {
 
 struct MatrixPattern {
-  int n_rows = 0;                                    ///< owned particles
-  Kokkos::View<size_t*, MemSpace> row_map;           ///< n_rows + 1
-  Kokkos::View<int*, MemSpace> entries;              ///< column indices, sorted within rows
-  Kokkos::View<size_t*, MemSpace> slot;              ///< neighbour-list entry k -> position in entries
-  Kokkos::View<size_t*, MemSpace> diag;              ///< position of each row's diagonal
-  Kokkos::View<GO*, MemSpace> column_gids;           ///< owned gids, then remote gids (Aztec order)
-  Kokkos::View<int*, MemSpace> remote_owner;         ///< owner rank of each remote column
+  int n_rows = 0;                             ///< owned particles
+  Kokkos::View<size_t*, MemSpace> row_map;    ///< n_rows + 1
+  Kokkos::View<int*, MemSpace> entries;       ///< column indices, sorted within rows
+  Kokkos::View<size_t*, MemSpace> slot;       ///< neighbour-list entry k -> position in entries
+  Kokkos::View<size_t*, MemSpace> diag;       ///< position of each row's diagonal
+  Kokkos::View<GO*, MemSpace> column_gids;    ///< owned gids, then remote gids (Aztec order)
+  Kokkos::View<int*, MemSpace> remote_owner;  ///< owner rank of each remote column
   int n_remote = 0;
 };
 
@@ -28,12 +28,14 @@ KOKKOS_INLINE_FUNCTION int findSorted(const Kokkos::View<GO*, MemSpace>& v, int 
   while (lo <= hi) {
     const int mid = (lo + hi) / 2;
     if (v(mid) == g) return mid;
-    if (v(mid) < g) lo = mid + 1;
-    else hi = mid - 1;
+    if (v(mid) < g)
+      lo = mid + 1;
+    else
+      hi = mid - 1;
   }
   return -1;
 }
-} // namespace Detail
+}  // namespace Detail
 
 template <int Dim> MatrixPattern makeMatrixPattern(const Particles<Dim>& P, const NeighborList<MemSpace>& list, int my_rank) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
@@ -46,36 +48,43 @@ template <int Dim> MatrixPattern makeMatrixPattern(const Particles<Dim>& P, cons
   // 1. a column for every particle: owned ones are their own; ghosts by (owner, gid)
   Kokkos::View<int*, MemSpace> col(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::col"), n + g);
   Kokkos::View<int*, MemSpace> first(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::first"), g);
-  Kokkos::parallel_for("Isph::MatrixPattern::owned", Policy(0, n), KOKKOS_LAMBDA(int i) { col(i) = i; });
-  Kokkos::parallel_for("Isph::MatrixPattern::firstOfRun", Policy(0, g), KOKKOS_LAMBDA(int k) {
-    const int i = n + k;
-    first(k) = owner(i) != my_rank && (k == 0 || gid(i - 1) != gid(i) || owner(i - 1) != owner(i)) ? 1 : 0;
-  });
+  Kokkos::parallel_for(
+      "Isph::MatrixPattern::owned", Policy(0, n), KOKKOS_LAMBDA(int i) { col(i) = i; });
+  Kokkos::parallel_for(
+      "Isph::MatrixPattern::firstOfRun", Policy(0, g), KOKKOS_LAMBDA(int k) {
+        const int i = n + k;
+        first(k) = owner(i) != my_rank && (k == 0 || gid(i - 1) != gid(i) || owner(i - 1) != owner(i)) ? 1 : 0;
+      });
   int n_remote = 0;
-  Kokkos::parallel_scan("Isph::MatrixPattern::remoteScan", Policy(0, g), KOKKOS_LAMBDA(int k, int& sum, bool final) {
-    sum += first(k);
-    if (final) first(k) = sum;  // inclusive count of remote columns up to k
-  }, n_remote);
+  Kokkos::parallel_scan(
+      "Isph::MatrixPattern::remoteScan", Policy(0, g),
+      KOKKOS_LAMBDA(int k, int& sum, bool final) {
+        sum += first(k);
+        if (final) first(k) = sum;  // inclusive count of remote columns up to k
+      },
+      n_remote);
   mp.n_remote = n_remote;
   mp.column_gids = Kokkos::View<GO*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::columnGids"), n + n_remote);
   mp.remote_owner = Kokkos::View<int*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::remoteOwner"), n_remote);
   const auto cg = mp.column_gids;
   const auto ro = mp.remote_owner;
-  Kokkos::parallel_for("Isph::MatrixPattern::ownedGids", Policy(0, n), KOKKOS_LAMBDA(int i) { cg(i) = gid(i); });
-  Kokkos::parallel_for("Isph::MatrixPattern::ghostColumns", Policy(0, g), KOKKOS_LAMBDA(int k) {
-    const int i = n + k;
-    if (owner(i) == my_rank) {
-      col(i) = Detail::findSorted(gid, n, gid(i));  // periodic image of an owned particle
-    } else {
-      const int r = first(k) - 1;
-      col(i) = n + r;
-      const bool starts = k == 0 || gid(i - 1) != gid(i) || owner(i - 1) != owner(i);
-      if (starts) {
-        cg(n + r) = gid(i);
-        ro(r) = owner(i);
-      }
-    }
-  });
+  Kokkos::parallel_for(
+      "Isph::MatrixPattern::ownedGids", Policy(0, n), KOKKOS_LAMBDA(int i) { cg(i) = gid(i); });
+  Kokkos::parallel_for(
+      "Isph::MatrixPattern::ghostColumns", Policy(0, g), KOKKOS_LAMBDA(int k) {
+        const int i = n + k;
+        if (owner(i) == my_rank) {
+          col(i) = Detail::findSorted(gid, n, gid(i));  // periodic image of an owned particle
+        } else {
+          const int r = first(k) - 1;
+          col(i) = n + r;
+          const bool starts = k == 0 || gid(i - 1) != gid(i) || owner(i - 1) != owner(i);
+          if (starts) {
+            cg(n + r) = gid(i);
+            ro(r) = owner(i);
+          }
+        }
+      });
 
   // 2. rows in column order; slot maps each neighbour entry to its sorted position
   const size_t nnz = list.numPairs();
@@ -90,27 +99,29 @@ template <int Dim> MatrixPattern makeMatrixPattern(const Particles<Dim>& P, cons
   const auto entries = mp.entries;
   const auto slot = mp.slot;
   const auto diag = mp.diag;
-  Kokkos::parallel_for("Isph::MatrixPattern::rowMap", Policy(0, n + 1), KOKKOS_LAMBDA(int i) { row_map(i) = offset(i); });
-  Kokkos::parallel_for("Isph::MatrixPattern::sortRows", Policy(0, n), KOKKOS_LAMBDA(int i) {
-    const size_t b = offset(i), e = offset(i + 1);
-    for (size_t k = b; k < e; ++k) {  // insertion sort: rows are nearly sorted already
-      const int c = col(index(k));
-      size_t p = k;
-      while (p > b && entries(p - 1) > c) {
-        entries(p) = entries(p - 1);
-        from(p) = from(p - 1);
-        --p;
-      }
-      entries(p) = c;
-      from(p) = k;
-    }
-    for (size_t p = b; p < e; ++p) {
-      slot(from(p)) = p;
-      if (entries(p) == i) diag(i) = p;
-    }
-  });
+  Kokkos::parallel_for(
+      "Isph::MatrixPattern::rowMap", Policy(0, n + 1), KOKKOS_LAMBDA(int i) { row_map(i) = offset(i); });
+  Kokkos::parallel_for(
+      "Isph::MatrixPattern::sortRows", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        const size_t b = offset(i), e = offset(i + 1);
+        for (size_t k = b; k < e; ++k) {  // insertion sort: rows are nearly sorted already
+          const int c = col(index(k));
+          size_t p = k;
+          while (p > b && entries(p - 1) > c) {
+            entries(p) = entries(p - 1);
+            from(p) = from(p - 1);
+            --p;
+          }
+          entries(p) = c;
+          from(p) = k;
+        }
+        for (size_t p = b; p < e; ++p) {
+          slot(from(p)) = p;
+          if (entries(p) == i) diag(i) = p;
+        }
+      });
   Kokkos::fence();
   return mp;
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -22,4 +22,4 @@ inline MemoryHighWater memoryHighWater(MPI_Comm comm) {
   return m;
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -26,7 +26,7 @@ long long writeParticleFile(MPI_Comm comm, const std::string& path, const Output
   MPI_Allreduce(&n, &total, 1, MPI_LONG_LONG, MPI_SUM, comm);
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  if (rank == 0) offset = 0;  // MPI_Exscan leaves rank 0's result undefined
+  if (rank == 0) offset = 0;              // MPI_Exscan leaves rank 0's result undefined
   const std::string tmp = path + ".tmp";  // complete files only: written aside, then renamed
   const hid_t file = Hdf5::createCollective(comm, tmp);
   Hdf5::writeRows(file, "positions", H5T_NATIVE_DOUBLE, f.x.data(), offset, n, total, 3);
@@ -82,4 +82,4 @@ void writeXdmf(const std::string& dir, const std::vector<std::pair<int, double>>
   std::rename(tmp.c_str(), (dir + "/particles.xmf").c_str());
 }
 
-} // namespace Isph
+}  // namespace Isph

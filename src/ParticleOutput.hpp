@@ -70,4 +70,4 @@ template <int Dim> ParticleOutput<Dim>::ParticleOutput(MPI_Comm comm, std::strin
   makeOutputDirectory(comm, dir_);
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -18,9 +18,9 @@ template <int Dim> struct Particles {
   Kokkos::View<int*, MemSpace> kind;   ///< Kind
   Kokkos::View<int*, MemSpace> owner;  ///< owning rank (ghosts: where their values come from)
   // wall data, allocated only in scenes with walls (enableWalls())
-  ScalarView<MemSpace> depth;          ///< walls: distance below the solid's surface; fluid: estimated distance to the wall
-  ScalarView<MemSpace> slip;           ///< walls: Robin coefficient beta (1/length); < 0: no-slip
-  PointView<Dim, MemSpace> normal;     ///< walls: unit normal of the surface, out of the solid
+  ScalarView<MemSpace> depth;       ///< walls: distance below the solid's surface; fluid: estimated distance to the wall
+  ScalarView<MemSpace> slip;        ///< walls: Robin coefficient beta (1/length); < 0: no-slip
+  PointView<Dim, MemSpace> normal;  ///< walls: unit normal of the surface, out of the solid
   int n_owned = 0;
   int n_ghost = 0;
 
@@ -64,4 +64,4 @@ private:
   bool walls_ = false;
 };
 
-} // namespace Isph
+}  // namespace Isph

@@ -69,24 +69,25 @@ template <int Dim> Kokkos::View<int*, MemSpace> Partitioner<Dim>::assign(const P
   const auto boxes = boxes_;
   int rank = 0;
   MPI_Comm_rank(comm_, &rank);
-  Kokkos::parallel_for("Isph::Partition::assign", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
-    int best = rank;
-    double best_d2 = 1e300;
-    for (int k = 0; k < nranks && best_d2 > 0.0; ++k) {
-      const int q = (rank + k) % nranks;  // own box first: most particles stay
-      double d2 = 0.0;
-      for (int d = 0; d < Dim; ++d) {
-        const double lo = boxes(q, 0, d), hi = boxes(q, 1, d), v = x(i, d);
-        const double e = v < lo ? lo - v : (v > hi ? v - hi : 0.0);
-        d2 += e * e;
-      }
-      if (d2 < best_d2) {
-        best_d2 = d2;
-        best = q;
-      }
-    }
-    dest(i) = best;
-  });
+  Kokkos::parallel_for(
+      "Isph::Partition::assign", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+        int best = rank;
+        double best_d2 = 1e300;
+        for (int k = 0; k < nranks && best_d2 > 0.0; ++k) {
+          const int q = (rank + k) % nranks;  // own box first: most particles stay
+          double d2 = 0.0;
+          for (int d = 0; d < Dim; ++d) {
+            const double lo = boxes(q, 0, d), hi = boxes(q, 1, d), v = x(i, d);
+            const double e = v < lo ? lo - v : (v > hi ? v - hi : 0.0);
+            d2 += e * e;
+          }
+          if (d2 < best_d2) {
+            best_d2 = d2;
+            best = q;
+          }
+        }
+        dest(i) = best;
+      });
   return dest;
 }
 
@@ -102,4 +103,4 @@ double loadImbalance(MPI_Comm comm, int n_owned) {
 template class Partitioner<2>;
 template class Partitioner<3>;
 
-} // namespace Isph
+}  // namespace Isph

@@ -51,4 +51,4 @@ template <int Dim> Kokkos::View<int*, MemSpace> partition(MPI_Comm comm, const P
 /// max over ranks of owned count / mean owned count (1 = perfect balance).
 double loadImbalance(MPI_Comm comm, int n_owned);
 
-} // namespace Isph
+}  // namespace Isph

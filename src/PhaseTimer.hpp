@@ -66,4 +66,4 @@ private:
   std::vector<double> seconds_;
 };
 
-} // namespace Isph
+}  // namespace Isph

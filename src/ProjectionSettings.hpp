@@ -12,18 +12,18 @@ namespace Isph {
 
 struct ProjectionSettings {
   double dt = 0.0;
-  double theta = 0.5;            ///< 1/2 Crank-Nicolson, 1 backward Euler, 0 explicit (no Helmholtz solve)
-  double viscosity = 1.0;        ///< kinematic, nu
-  double density = 1.0;          ///< rho
-  double skin = 0.0;             ///< neighbour-search skin (length)
+  double theta = 0.5;      ///< 1/2 Crank-Nicolson, 1 backward Euler, 0 explicit (no Helmholtz solve)
+  double viscosity = 1.0;  ///< kinematic, nu
+  double density = 1.0;    ///< rho
+  double skin = 0.0;       ///< neighbour-search skin (length)
   bool rebuild_every_step = false;
   double imbalance_threshold = 1.2;  ///< repartition when max/mean owned particles exceeds it
-  double shifting = 0.0;         ///< Xu et al. coefficient C (0: no shifting)
-  double speed = 1.0;            ///< velocity scale for the shifting amplitude U dt
-  double neighbor_factor = 4.0;  ///< stop when a particle has this many times the expected neighbours
-  bool singular_poisson = true;  ///< constants in the pressure's null space (periodic, or Neumann walls)
+  double shifting = 0.0;             ///< Xu et al. coefficient C (0: no shifting)
+  double speed = 1.0;                ///< velocity scale for the shifting amplitude U dt
+  double neighbor_factor = 4.0;      ///< stop when a particle has this many times the expected neighbours
+  bool singular_poisson = true;      ///< constants in the pressure's null space (periodic, or Neumann walls)
   NullSpaceTreatment::Kind null_space = NullSpaceTreatment::Kind::Pin;
-  double null_space_shift = 1e-8;    ///< relative diagonal shift (Kind::Shift)
+  double null_space_shift = 1e-8;          ///< relative diagonal shift (Kind::Shift)
   double body_force[3] = {0.0, 0.0, 0.0};  ///< g, acceleration on the fluid
   Motion motion = Motion::Lagrangian;      ///< Fixed: particles stay where they are (steady or slowly varying flows on a fixed cloud)
   // walls (used when the particles have wall data)
@@ -43,4 +43,4 @@ inline std::vector<std::string> projectionPhases() {
   return {"repartition", "migrate", "neighbors", "halo", "correction", "walls", "helmholtz", "poisson", "projection", "advection", "diagnostics", "output"};
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -260,7 +260,7 @@ private:
     disc_.halo().update(P_.p);
     disc_.gradient(P_, P_.p, w_.grad);
     copyRowsTwice<Dim>(ExecSpace(), n, P_.u, w_.ustar_cols, w_.un);  // u^n is also the initial guess
-    if (!mode_.implicitViscous()) {  // for comparison: u* = u^n + dt nu L u^n - dt/rho grad p^n
+    if (!mode_.implicitViscous()) {                                  // for comparison: u* = u^n + dt nu L u^n - dt/rho grad p^n
       disc_.halo().update(P_.u);
       for (int k = 0; k < Dim; ++k) {
         extractComponent(ExecSpace(), P_.size(), k, cpoints(P_.u), w_.comp);
@@ -289,8 +289,7 @@ private:
     disc_.halo().update(P_.u);  // u^n
     divergence(w_.ustar, w_.div);
     disc_.velocityGradient(P_, P_.u, w_.grad_u);  // for tr(grad u grad u) = sum_ab d_a u_b d_b u_a
-    poissonRhs(ExecSpace(), P_.n_owned, nf, -s_.density / s_.dt, constraintHalfDt(), ConstScalarView<MemSpace>(w_.div), ctensor(w_.grad_u), w_.b,
-               w_.dp_cols);
+    poissonRhs(ExecSpace(), P_.n_owned, nf, -s_.density / s_.dt, constraintHalfDt(), ConstScalarView<MemSpace>(w_.div), ctensor(w_.grad_u), w_.b, w_.dp_cols);
     // a pinned row turns any inconsistency into a point source there: make b as consistent as
     // the volumes (nearly the left null vector) allow. The shift sends it into the constant.
     if (s_.singular_poisson) removeWeightedMean(Kokkos::subview(w_.b, Kokkos::ALL(), 0), nf);
@@ -368,8 +367,9 @@ private:
     if (!s.converged) {
       char tol[32];
       std::snprintf(tol, sizeof tol, "%.3e", s.achieved_tolerance);
-      fail(what, std::string(what) + (s.message.empty() ? " solve did not converge (" + std::to_string(s.iterations) + " iterations, achieved tolerance " + tol + ")"
-                                                        : " solve failed: " + s.message));
+      fail(what,
+           std::string(what) + (s.message.empty() ? " solve did not converge (" + std::to_string(s.iterations) + " iterations, achieved tolerance " + tol + ")"
+                                                  : " solve failed: " + s.message));
     }
   }
 
@@ -401,4 +401,4 @@ private:
   std::string failure_;
 };
 
-} // namespace Isph
+}  // namespace Isph

@@ -52,4 +52,4 @@ template <int Dim> double maxSpeed(MPI_Comm comm, int n, const PointView<Dim, Me
   return std::sqrt(m);
 }
 
-} // namespace Isph
+}  // namespace Isph

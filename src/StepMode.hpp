@@ -30,11 +30,10 @@ struct StepMode {
 
 /// Why a combination cannot run, naming the deck keys ("" if it can).
 inline std::string unsupported(const StepMode& m) {
-  if (m.walled() && !m.implicitViscous())
-    return "time.theta = 0 (explicit viscous term) is for periodic scenes; walls need theta in [0.5, 1]";
+  if (m.walled() && !m.implicitViscous()) return "time.theta = 0 (explicit viscous term) is for periodic scenes; walls need theta in [0.5, 1]";
   if (!m.lagrangian() && !m.implicitViscous())
     return "particles.move = false puts the advection term in the implicit velocity rows: it needs time.theta in [0.5, 1]";
   return "";
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -10,7 +10,7 @@
 namespace Isph {
 
 template <int Dim> struct StepWork {
-  ColumnsView un, rhs, au, ustar_cols, coords, b, dp_cols;  ///< owned rows
+  ColumnsView un, rhs, au, ustar_cols, coords, b, dp_cols;    ///< owned rows
   PointView<Dim, MemSpace> grad, shift, x_ref, x_old, known;  ///< owned rows
   ScalarView<MemSpace> p_old, div;                            ///< owned rows
   TensorView<Dim, MemSpace> grad_u, grad_aux;                 ///< owned rows
@@ -49,4 +49,4 @@ template <int Dim> struct StepWork {
   }
 };
 
-} // namespace Isph
+}  // namespace Isph

@@ -11,16 +11,18 @@ namespace Isph {
 inline double streamTriad(MPI_Comm comm, std::size_t n = std::size_t(1) << 24, int repeats = 5) {
   ScalarView<MemSpace> a("Isph::Stream::a", n), b("Isph::Stream::b", n), c("Isph::Stream::c", n);
   using Policy = Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<std::size_t>>;
-  Kokkos::parallel_for("Isph::Stream::init", Policy(0, n), KOKKOS_LAMBDA(std::size_t i) {
-    b(i) = 1.0;
-    c(i) = 2.0;
-  });
+  Kokkos::parallel_for(
+      "Isph::Stream::init", Policy(0, n), KOKKOS_LAMBDA(std::size_t i) {
+        b(i) = 1.0;
+        c(i) = 2.0;
+      });
   Kokkos::fence();
   double best = 1e300;
   for (int r = 0; r < repeats; ++r) {
     MPI_Barrier(comm);
     const double t0 = MPI_Wtime();
-    Kokkos::parallel_for("Isph::Stream::triad", Policy(0, n), KOKKOS_LAMBDA(std::size_t i) { a(i) = b(i) + 3.0 * c(i); });
+    Kokkos::parallel_for(
+        "Isph::Stream::triad", Policy(0, n), KOKKOS_LAMBDA(std::size_t i) { a(i) = b(i) + 3.0 * c(i); });
     Kokkos::fence();
     double t = MPI_Wtime() - t0;
     MPI_Allreduce(MPI_IN_PLACE, &t, 1, MPI_DOUBLE, MPI_MAX, comm);
@@ -31,4 +33,4 @@ inline double streamTriad(MPI_Comm comm, std::size_t n = std::size_t(1) << 24, i
   return 3.0 * sizeof(double) * static_cast<double>(n) * ranks / best;
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -19,8 +19,8 @@ struct WalledCounts {
 /// `fluid_box`: where fluid may be (the box less its wall layers along non-periodic directions);
 /// a fluid site outside it is an error (a non-periodic face without a solid).
 template <int Dim>
-Particles<Dim> makeWalledParticles(MPI_Comm comm, const Box<Dim>& box, const Box<Dim>& fluid_box, const Kokkos::Array<int, Dim>& m, double dx,
-                                   double thickness, const Geometry<Dim>& geometry, WalledCounts& counts) {
+Particles<Dim> makeWalledParticles(MPI_Comm comm, const Box<Dim>& box, const Box<Dim>& fluid_box, const Kokkos::Array<int, Dim>& m, double dx, double thickness,
+                                   const Geometry<Dim>& geometry, WalledCounts& counts) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
@@ -37,20 +37,24 @@ Particles<Dim> makeWalledParticles(MPI_Comm comm, const Box<Dim>& box, const Box
   };
   // 0 fluid, 1 wall, 2 left out, 3 fluid where there should be a wall
   Kokkos::View<int*, MemSpace> cls("Isph::WalledLattice::class", n);
-  Kokkos::parallel_for("Isph::WalledLattice::classify", Policy(0, n), KOKKOS_LAMBDA(int i) {
-    double x[Dim];
-    site(first + i, x);
-    const SurfacePoint<Dim> sp = geometry.nearest(x);
-    int c = sp.distance > 0.0 ? 0 : (sp.distance > -thickness ? 1 : 2);
-    if (c == 0)
-      for (int d = 0; d < Dim; ++d)
-        if (!fluid_box.periodic[d] && (x[d] < fluid_box.lo[d] || x[d] > fluid_box.hi[d])) c = 3;
-    cls(i) = c;
-  });
+  Kokkos::parallel_for(
+      "Isph::WalledLattice::classify", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        double x[Dim];
+        site(first + i, x);
+        const SurfacePoint<Dim> sp = geometry.nearest(x);
+        int c = sp.distance > 0.0 ? 0 : (sp.distance > -thickness ? 1 : 2);
+        if (c == 0)
+          for (int d = 0; d < Dim; ++d)
+            if (!fluid_box.periodic[d] && (x[d] < fluid_box.lo[d] || x[d] > fluid_box.hi[d])) c = 3;
+        cls(i) = c;
+      });
   long long local[3] = {0, 0, 0};
-  Kokkos::parallel_reduce("Isph::WalledLattice::countFluid", Policy(0, n), KOKKOS_LAMBDA(int i, long long& a) { a += cls(i) == 0; }, local[0]);
-  Kokkos::parallel_reduce("Isph::WalledLattice::countWall", Policy(0, n), KOKKOS_LAMBDA(int i, long long& a) { a += cls(i) == 1; }, local[1]);
-  Kokkos::parallel_reduce("Isph::WalledLattice::countBad", Policy(0, n), KOKKOS_LAMBDA(int i, long long& a) { a += cls(i) == 3; }, local[2]);
+  Kokkos::parallel_reduce(
+      "Isph::WalledLattice::countFluid", Policy(0, n), KOKKOS_LAMBDA(int i, long long& a) { a += cls(i) == 0; }, local[0]);
+  Kokkos::parallel_reduce(
+      "Isph::WalledLattice::countWall", Policy(0, n), KOKKOS_LAMBDA(int i, long long& a) { a += cls(i) == 1; }, local[1]);
+  Kokkos::parallel_reduce(
+      "Isph::WalledLattice::countBad", Policy(0, n), KOKKOS_LAMBDA(int i, long long& a) { a += cls(i) == 3; }, local[2]);
   long long global[3], before[3] = {0, 0, 0};
   MPI_Allreduce(local, global, 3, MPI_LONG_LONG, MPI_SUM, comm);
   MPI_Exscan(local, before, 3, MPI_LONG_LONG, MPI_SUM, comm);
@@ -67,10 +71,11 @@ Particles<Dim> makeWalledParticles(MPI_Comm comm, const Box<Dim>& box, const Box
   Kokkos::View<int*, MemSpace> slot("Isph::WalledLattice::slot", n);
   const long long nf_local = local[0];
   constexpr long long high = 1LL << 32;  // one scan counts both: fluid in the low bits, walls in the high
-  Kokkos::parallel_scan("Isph::WalledLattice::slots", Policy(0, n), KOKKOS_LAMBDA(int i, long long& sum, bool final) {
-    if (final) slot(i) = cls(i) == 0 ? static_cast<int>(sum % high) : static_cast<int>(nf_local + sum / high);
-    sum += cls(i) == 0 ? 1 : (cls(i) == 1 ? high : 0);
-  });
+  Kokkos::parallel_scan(
+      "Isph::WalledLattice::slots", Policy(0, n), KOKKOS_LAMBDA(int i, long long& sum, bool final) {
+        if (final) slot(i) = cls(i) == 0 ? static_cast<int>(sum % high) : static_cast<int>(nf_local + sum / high);
+        sum += cls(i) == 0 ? 1 : (cls(i) == 1 ? high : 0);
+      });
   const auto x = P.x, u = P.u, normal = P.normal;
   const auto p = P.p, V = P.volume, depth = P.depth, slip = P.slip;
   const auto gid = P.gid;
@@ -79,27 +84,28 @@ Particles<Dim> makeWalledParticles(MPI_Comm comm, const Box<Dim>& box, const Box
   const long long fluid_first = before[0], wall_first = global[0] + before[1];
   double cell = 1.0;
   for (int d = 0; d < Dim; ++d) cell *= dx;
-  Kokkos::parallel_for("Isph::WalledLattice::fill", Policy(0, n), KOKKOS_LAMBDA(int i) {
-    const int c = cls(i);
-    if (c > 1) return;
-    const int k = slot(i);
-    double xi[Dim];
-    site(first + i, xi);
-    const SurfacePoint<Dim> sp = geometry.nearest(xi);
-    for (int d = 0; d < Dim; ++d) {
-      x(k, d) = xi[d];
-      u(k, d) = c == 1 ? solids(sp.solid).velocity[d] : 0.0;
-      normal(k, d) = c == 1 ? sp.normal[d] : 0.0;
-    }
-    p(k) = 0.0;
-    V(k) = cell;  // walls keep the lattice volume; fluid volumes are computed every step
-    depth(k) = c == 1 ? -sp.distance : 0.0;
-    slip(k) = c == 1 ? solids(sp.solid).slip : -1.0;
-    gid(k) = c == 0 ? static_cast<GO>(fluid_first + k) : static_cast<GO>(wall_first + (k - nf_local));
-    kind(k) = c == 0 ? static_cast<int>(Kind::Fluid) : static_cast<int>(Kind::Wall);
-    owner(k) = rank;
-  });
+  Kokkos::parallel_for(
+      "Isph::WalledLattice::fill", Policy(0, n), KOKKOS_LAMBDA(int i) {
+        const int c = cls(i);
+        if (c > 1) return;
+        const int k = slot(i);
+        double xi[Dim];
+        site(first + i, xi);
+        const SurfacePoint<Dim> sp = geometry.nearest(xi);
+        for (int d = 0; d < Dim; ++d) {
+          x(k, d) = xi[d];
+          u(k, d) = c == 1 ? solids(sp.solid).velocity[d] : 0.0;
+          normal(k, d) = c == 1 ? sp.normal[d] : 0.0;
+        }
+        p(k) = 0.0;
+        V(k) = cell;  // walls keep the lattice volume; fluid volumes are computed every step
+        depth(k) = c == 1 ? -sp.distance : 0.0;
+        slip(k) = c == 1 ? solids(sp.solid).slip : -1.0;
+        gid(k) = c == 0 ? static_cast<GO>(fluid_first + k) : static_cast<GO>(wall_first + (k - nf_local));
+        kind(k) = c == 0 ? static_cast<int>(Kind::Fluid) : static_cast<int>(Kind::Wall);
+        owner(k) = rank;
+      });
   return P;
 }
 
-} // namespace Isph
+}  // namespace Isph

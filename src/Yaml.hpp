@@ -58,8 +58,8 @@ private:
     return *this;
   }
   static std::string quote(const std::string& v) {
-    const bool plain = !v.empty() && v.find_first_of(":#{}[],&*!|>'\"%@`\n") == std::string::npos && v.front() != ' ' && v.back() != ' ' &&
-                       v != "true" && v != "false" && v != "null";
+    const bool plain = !v.empty() && v.find_first_of(":#{}[],&*!|>'\"%@`\n") == std::string::npos && v.front() != ' ' && v.back() != ' ' && v != "true" &&
+                       v != "false" && v != "null";
     if (plain) return v;
     std::string q = "\"";
     for (char c : v) q += c == '"' ? std::string("\\\"") : c == '\\' ? std::string("\\\\") : c == '\n' ? std::string("\\n") : std::string(1, c);
@@ -69,4 +69,4 @@ private:
   std::vector<std::pair<std::string, std::unique_ptr<YamlNode>>> children_;
 };
 
-} // namespace Isph
+}  // namespace Isph

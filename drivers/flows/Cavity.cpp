@@ -28,7 +28,8 @@ std::unique_ptr<Scene> makeCavityScene() {
     const double extent[2] = {L, L};
     const bool walled[2] = {true, true};
     auto box = std::make_unique<WalledBox<2>>(s, dx, extent, walled, L);
-    for (const Solid& wall : {plane(2, 0, 0.0, 1), plane(2, 0, L, -1), plane(2, 1, 0.0, 1), plane(2, 1, L, -1, lid)}) box->add(wall);  // side walls own the corners
+    for (const Solid& wall : {plane(2, 0, 0.0, 1), plane(2, 0, L, -1), plane(2, 1, 0.0, 1), plane(2, 1, L, -1, lid)})
+      box->add(wall);  // side walls own the corners
     FlowCase<2> c;
     c.speed = U;
     c.reynolds = Re;
@@ -40,4 +41,4 @@ std::unique_ptr<Scene> makeCavityScene() {
   return makeFlowScene(std::move(spec));
 }
 
-} // namespace Isph
+}  // namespace Isph

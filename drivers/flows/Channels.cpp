@@ -79,7 +79,7 @@ FlowCase<Dim> channelCase(FlowCase<Dim> c, Channel<Dim> ch, const FlowSettings& 
 
 const double at_rest[3] = {0.0, 0.0, 0.0};
 
-} // namespace
+}  // namespace
 
 std::unique_ptr<Scene> makePoiseuilleScene() {
   FlowSceneSpec<2> spec{"poiseuille_2d", "2D Poiseuille start-up between no-slip plates (body force), against the series solution", Boundaries::Walled};
@@ -140,4 +140,4 @@ std::unique_ptr<Scene> makeDuctScene() {
   return makeFlowScene(std::move(spec));
 }
 
-} // namespace Isph
+}  // namespace Isph

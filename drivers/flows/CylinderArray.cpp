@@ -20,7 +20,8 @@ std::unique_ptr<Scene> makeCylinderArrayScene() {
     p.sublist("time").set("dt", 0.01, "time step");
   };
   spec.build = [](FlowSettings& s, const Teuchos::ParameterList& d, MPI_Comm) {
-    const double L = d.sublist("cell").get<double>("side"), c = d.sublist("cylinder").get<double>("solid_fraction"), g = d.sublist("flow").get<double>("body_force");
+    const double L = d.sublist("cell").get<double>("side"), c = d.sublist("cylinder").get<double>("solid_fraction"),
+                 g = d.sublist("flow").get<double>("body_force");
     require(L > 0.0 && std::isfinite(L), "cell.side must be > 0");
     require(c > 0.0 && c < M_PI / 4.0, "cylinder.solid_fraction must be in (0, pi/4) (touching cylinders at pi/4)");
     require(g > 0.0 && std::isfinite(g), "flow.body_force must be > 0");
@@ -47,4 +48,4 @@ std::unique_ptr<Scene> makeCylinderArrayScene() {
   return makeFlowScene(std::move(spec));
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -28,7 +28,9 @@ double amplitude(const Teuchos::ParameterList& deck) {
   require(std::isfinite(a) && a > 0.0, "flow.amplitude must be > 0");
   return a;
 }
-double wavenumber(const Teuchos::ParameterList& deck) { return 2.0 * M_PI / deck.sublist("domain").get<double>("length"); }
+double wavenumber(const Teuchos::ParameterList& deck) {
+  return 2.0 * M_PI / deck.sublist("domain").get<double>("length");
+}
 
 void periodicKeys(Teuchos::ParameterList& p, double viscosity, double time_end, int resolution, const char* amplitude_doc) {
   flowParameters(p, viscosity, time_end, resolution, "particles per side of the box [0, domain.length]^d");
@@ -42,7 +44,7 @@ FlowCase<3> abcCase(FlowSettings& s, const Teuchos::ParameterList& deck) {
                          "exact decaying ABC flow at the particles' positions (pressure: zero mean)");
 }
 
-} // namespace
+}  // namespace
 
 std::unique_ptr<Scene> makeTaylorGreenScene() {
   FlowSceneSpec<2> spec{"taylor_green_2d", "2D Taylor-Green vortex in the periodic box [0, 2 pi]^2, against its exact solution", Boundaries::Periodic};
@@ -55,7 +57,8 @@ std::unique_ptr<Scene> makeTaylorGreenScene() {
 }
 
 std::unique_ptr<Scene> makeAbcScene() {
-  FlowSceneSpec<3> spec{"abc_3d", "3D decaying ABC (Beltrami) flow, A = B = C = flow.amplitude, in [0, 2 pi]^3, against its exact solution", Boundaries::Periodic};
+  FlowSceneSpec<3> spec{"abc_3d", "3D decaying ABC (Beltrami) flow, A = B = C = flow.amplitude, in [0, 2 pi]^3, against its exact solution",
+                        Boundaries::Periodic};
   spec.keys = [](Teuchos::ParameterList& p) { periodicKeys(p, 0.1, 1.0, 24, "A = B = C"); };
   spec.build = [](FlowSettings& s, const Teuchos::ParameterList& deck, MPI_Comm) { return abcCase(s, deck); };
   return makeFlowScene(std::move(spec));
@@ -63,7 +66,8 @@ std::unique_ptr<Scene> makeAbcScene() {
 
 /// The benchmark: ABC flow sized per rank (the global lattice grows with the rank count).
 std::unique_ptr<Scene> makeBenchScene() {
-  FlowSceneSpec<3> spec{"bench_3d", "benchmark: 3D ABC flow sized per rank, warm-up then timed steps, FOM particle-steps/s, VALID or INVALID", Boundaries::Periodic};
+  FlowSceneSpec<3> spec{"bench_3d", "benchmark: 3D ABC flow sized per rank, warm-up then timed steps, FOM particle-steps/s, VALID or INVALID",
+                        Boundaries::Periodic};
   spec.keys = [](Teuchos::ParameterList& p) {
     periodicKeys(p, 0.1, 1.0, 32, "A = B = C");
     benchmarkParameters(p);
@@ -77,4 +81,4 @@ std::unique_ptr<Scene> makeBenchScene() {
   return makeFlowScene(std::move(spec));
 }
 
-} // namespace Isph
+}  // namespace Isph

@@ -56,4 +56,4 @@ private:
   std::vector<std::pair<double, double>> history_;
 };
 
-} // namespace Isph
+}  // namespace Isph

@@ -20,4 +20,4 @@ private:
   std::string text_, note_;
 };
 
-} // namespace Isph
+}  // namespace Isph

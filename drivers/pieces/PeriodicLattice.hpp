@@ -33,4 +33,4 @@ private:
   int resolution_;
 };
 
-} // namespace Isph
+}  // namespace Isph

@@ -54,8 +54,7 @@ private:
 /// c, U the superficial velocity, against Sangani & Acrivos' Table 1.
 class DragReference : public CaseReference<2> {
 public:
-  DragReference(double side, double solid_fraction, double body_force, double viscosity)
-      : side_(side), c_(solid_fraction), g_(body_force), nu_(viscosity) {}
+  DragReference(double side, double solid_fraction, double body_force, double viscosity) : side_(side), c_(solid_fraction), g_(body_force), nu_(viscosity) {}
   std::string describe() const override { return "Sangani & Acrivos (1982) Table 1: drag F/(mu U) of a square array (error.drag)"; }
   void report(YamlNode& e, MPI_Comm comm, const Particles<2>& P, double) const override {
     const auto [flux, volume] = fluidFlux(comm, P, 0);
@@ -71,11 +70,12 @@ public:
     const double ref = SanganiAcrivos::dragAt(c_);
     d["sangani_acrivos"] = ref;
     d["relative_error"] = std::isnan(ref) ? ref : (drag - ref) / ref;
-    d["definition"] = "F/(mu U) = g L^2 / (nu U), U = sum over fluid of V u_x / L^2 (superficial); Sangani & Acrivos Table 1 at c = 0.05, 0.1, 0.2, 0.3, 0.4, 0.5";
+    d["definition"] =
+        "F/(mu U) = g L^2 / (nu U), U = sum over fluid of V u_x / L^2 (superficial); Sangani & Acrivos Table 1 at c = 0.05, 0.1, 0.2, 0.3, 0.4, 0.5";
   }
 
 private:
   double side_, c_, g_, nu_;
 };
 
-} // namespace Isph
+}  // namespace Isph

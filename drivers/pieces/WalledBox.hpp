@@ -27,8 +27,7 @@ inline Solid plane(int dim, int axis, double at, int side, const double (&veloci
 template <int Dim> class WalledBox : public CaseGeometry<Dim> {
 public:
   /// Fluid extents, which directions are walled, the spacing dx and the report's length scale.
-  WalledBox(const FlowSettings& s, double dx, const double (&extent)[Dim], const bool (&walled)[Dim], double length_scale)
-      : dx_(dx), length_(length_scale) {
+  WalledBox(const FlowSettings& s, double dx, const double (&extent)[Dim], const bool (&walled)[Dim], double length_scale) : dx_(dx), length_(length_scale) {
     const int layers = static_cast<int>(std::ceil(2.0 * s.h_over_dx - 1e-9));  // one kernel support
     thickness_ = layers * dx;
     for (int a = 0; a < Dim; ++a) {
@@ -77,4 +76,4 @@ private:
   WalledCounts counts_;
 };
 
-} // namespace Isph
+}  // namespace Isph

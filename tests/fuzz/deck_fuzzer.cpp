@@ -24,7 +24,7 @@ Teuchos::ParameterList validList() {
   p.sublist("solver").sublist("poisson").sublist("MueLu").set("verbosity", std::string("none"));
   return p;
 }
-} // namespace
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const Teuchos::ParameterList valid = validList();
@@ -34,8 +34,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<std::string> sets;
   std::istringstream in(input);
   while (std::getline(in, line)) {
-    if (line.rfind("--set ", 0) == 0) sets.push_back(line.substr(6));
-    else deck_text += line + "\n";
+    if (line.rfind("--set ", 0) == 0)
+      sets.push_back(line.substr(6));
+    else
+      deck_text += line + "\n";
   }
   try {
     const Teuchos::ParameterList user = Isph::parseDeckText(deck_text, "fuzz");

@@ -94,4 +94,4 @@ template <class Space, int Dim> struct Discretization {
   }
 };
 
-} // namespace IsphTest
+}  // namespace IsphTest

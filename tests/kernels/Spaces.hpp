@@ -17,4 +17,4 @@ template <class View> auto toHost(const View& v) {
   Kokkos::deep_copy(h, v);
   return h;
 }
-} // namespace IsphTest
+}  // namespace IsphTest

@@ -32,8 +32,12 @@ template <int Dim> void compareBackends(int m) {
   expectSame(s.coefficients(), o.coefficients(), "Laplacian coefficients");
 }
 
-} // namespace
+}  // namespace
 
-TEST(Backends, SerialAndOpenMPAgree2D) { compareBackends<2>(64); }
-TEST(Backends, SerialAndOpenMPAgree3D) { compareBackends<3>(16); }
+TEST(Backends, SerialAndOpenMPAgree2D) {
+  compareBackends<2>(64);
+}
+TEST(Backends, SerialAndOpenMPAgree3D) {
+  compareBackends<3>(16);
+}
 #endif

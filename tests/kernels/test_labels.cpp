@@ -23,9 +23,11 @@ void onKernel(const char* name, const uint32_t, uint64_t* id) {
 bool isIsph(const std::string& k) {
   return k.rfind("Isph::", 0) == 0 || k.find(" [Isph::") != std::string::npos;
 }
-void onAllocate(Kokkos::Profiling::SpaceHandle, const char* label, const void*, const uint64_t) { views().insert(label); }
+void onAllocate(Kokkos::Profiling::SpaceHandle, const char* label, const void*, const uint64_t) {
+  views().insert(label);
+}
 
-} // namespace
+}  // namespace
 
 TEST(Labels, EveryKernelAndViewIsLabelledIsph) {
   namespace KT = Kokkos::Tools::Experimental;

@@ -82,7 +82,7 @@ template <class Space, int Dim> void checkPeriodic(const Box<Dim>& box, const Ko
   for (int i = 0; i < np; ++i) ASSERT_EQ(got[i], want[i]) << "row " << i;
 }
 
-} // namespace
+}  // namespace
 
 template <class Space> class NeighborListTest : public ::testing::Test {};
 TYPED_TEST_SUITE(NeighborListTest, IsphTest::Spaces);

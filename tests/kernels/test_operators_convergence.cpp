@@ -58,14 +58,12 @@ template <class Space, int Dim> Study study(const int (&m)[3], double chi) {
   Study s{e[0], e[2], std::log(e[0].gradient / e[2].gradient) / span, std::log(e[0].laplacian / e[2].laplacian) / span,
           std::log(e[0].standard_laplacian / e[2].standard_laplacian) / span};
   for (int r = 0; r < 3; ++r)
-    std::printf("  %dD chi=%.2f m=%3d  grad %.3e  lap %.3e  uncorrected lap %.3e\n", Dim, chi, m[r], e[r].gradient, e[r].laplacian,
-                e[r].standard_laplacian);
-  std::printf("  %dD chi=%.2f orders: grad %.2f  lap %.2f  uncorrected lap %.2f\n", Dim, chi, s.gradient_order, s.laplacian_order,
-              s.standard_order);
+    std::printf("  %dD chi=%.2f m=%3d  grad %.3e  lap %.3e  uncorrected lap %.3e\n", Dim, chi, m[r], e[r].gradient, e[r].laplacian, e[r].standard_laplacian);
+  std::printf("  %dD chi=%.2f orders: grad %.2f  lap %.2f  uncorrected lap %.2f\n", Dim, chi, s.gradient_order, s.laplacian_order, s.standard_order);
   return s;
 }
 
-} // namespace
+}  // namespace
 
 template <class Space> class ConvergenceTest : public ::testing::Test {};
 TYPED_TEST_SUITE(ConvergenceTest, IsphTest::Spaces);

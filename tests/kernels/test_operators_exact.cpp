@@ -71,7 +71,7 @@ template <class Space, int Dim> void checkExactness(int m, double chi) {
   EXPECT_LT(erow, 1e-10) << "assembled row vs operator, chi = " << chi;
 }
 
-} // namespace
+}  // namespace
 
 template <class Space> class ExactnessTest : public ::testing::Test {};
 TYPED_TEST_SUITE(ExactnessTest, IsphTest::Spaces);

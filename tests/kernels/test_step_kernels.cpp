@@ -134,7 +134,8 @@ TYPED_TEST(StepKernels, HelmholtzRhsIsTheThetaSchemeAndWallRowsTheIdentity) {
   using Mem = typename Space::memory_space;
   Fields<Space> f;
   copyRowsTwice<2>(Space(), f.n, f.u, f.un, f.au);  // A_H u^n := u^n + 1 below
-  Kokkos::parallel_for("Isph::Test::au", Kokkos::RangePolicy<Space>(0, f.n), KOKKOS_LAMBDA(int i) { f.au(i, 0) += 1.0; });
+  Kokkos::parallel_for(
+      "Isph::Test::au", Kokkos::RangePolicy<Space>(0, f.n), KOKKOS_LAMBDA(int i) { f.au(i, 0) += 1.0; });
   HelmholtzRhsTerms t;
   t.r = 1.0;  // Crank-Nicolson
   t.dt_rho = 0.5;
@@ -223,17 +224,19 @@ TYPED_TEST(StepKernels, ChecksFindWhatIsWrong) {
   Box<2> box{{0.0, 0.0}, {1.0, 1.0}, {true, false}};
   Kokkos::deep_copy(f.x_old, f.x);
   EXPECT_EQ(countEscaped(Space(), f.n, box, ConstPointView<2, Mem>(f.x), ConstPointView<2, Mem>(f.x_old)), 0);
-  Kokkos::parallel_for("Isph::Test::escape", Kokkos::RangePolicy<Space>(0, 1), KOKKOS_LAMBDA(int) {
-    f.x(1, 0) += 0.6;   // a jump of more than half a box
-    f.x(3, 1) = -0.75;  // half a box below a wall
-  });
+  Kokkos::parallel_for(
+      "Isph::Test::escape", Kokkos::RangePolicy<Space>(0, 1), KOKKOS_LAMBDA(int) {
+        f.x(1, 0) += 0.6;   // a jump of more than half a box
+        f.x(3, 1) = -0.75;  // half a box below a wall
+      });
   EXPECT_EQ(countEscaped(Space(), f.n, box, ConstPointView<2, Mem>(f.x), ConstPointView<2, Mem>(f.x_old)), 2);
   Kokkos::View<size_t*, Mem> offsets("Isph::Test::offsets", 4);
-  Kokkos::parallel_for("Isph::Test::offsets", Kokkos::RangePolicy<Space>(0, 1), KOKKOS_LAMBDA(int) {
-    offsets(1) = 3;
-    offsets(2) = 10;
-    offsets(3) = 12;
-  });
+  Kokkos::parallel_for(
+      "Isph::Test::offsets", Kokkos::RangePolicy<Space>(0, 1), KOKKOS_LAMBDA(int) {
+        offsets(1) = 3;
+        offsets(2) = 10;
+        offsets(3) = 12;
+      });
   EXPECT_EQ(maxRowLength(Space(), 3, offsets), 7u);
   EXPECT_DOUBLE_EQ(maxSquaredNorm(Space(), f.n, ConstPointView<2, Mem>(f.u)), 49.0 + 9.0);
   EXPECT_EQ(localIndexOf(Space(), f.n, f.kind, 1), 6);
@@ -283,16 +286,18 @@ TYPED_TEST(StepKernels, ReferenceErrorsVanishOnTheExactFieldAndCountOnlyFluid) {
                              Kokkos::View<const int*, Mem>(f.kind)),
             0.0);
   // twice the field: |u - u_e|^2 = |u_e|^2 everywhere
-  Kokkos::parallel_for("Isph::Test::double", Kokkos::RangePolicy<Space>(0, f.n), KOKKOS_LAMBDA(int i) {
-    f.u(i, 0) *= 2.0;
-    f.u(i, 1) *= 2.0;
-  });
+  Kokkos::parallel_for(
+      "Isph::Test::double", Kokkos::RangePolicy<Space>(0, f.n), KOKKOS_LAMBDA(int i) {
+        f.u(i, 0) *= 2.0;
+        f.u(i, 1) *= 2.0;
+      });
   const auto s2 = referenceErrorSums(Space(), f.n, field, 0.0, ConstPointView<2, Mem>(f.x), ConstPointView<2, Mem>(f.u), ConstScalarView<Mem>(f.p),
                                      Kokkos::View<const int*, Mem>(f.kind));
   EXPECT_NEAR(s2.du2, s2.u2, 1e-14);
   const auto e = fluidEnergySums(Space(), f.n, ConstPointView<2, Mem>(f.u), ConstScalarView<Mem>(f.p), Kokkos::View<const int*, Mem>(f.kind));
   EXPECT_NEAR(e.ke, 2.0 * s2.u2, 1e-13);
-  const double vmax = velocityErrorMax(Space(), f.n, field, 0.0, ConstPointView<2, Mem>(f.x), ConstPointView<2, Mem>(f.u), Kokkos::View<const int*, Mem>(f.kind));
+  const double vmax =
+      velocityErrorMax(Space(), f.n, field, 0.0, ConstPointView<2, Mem>(f.x), ConstPointView<2, Mem>(f.u), Kokkos::View<const int*, Mem>(f.kind));
   const auto x = hostCopy(f.x);
   EXPECT_NEAR(vmax, x(4, 0) * x(4, 0) + x(4, 1) * x(4, 1), 1e-14);  // the fluid row farthest from the origin
   // a Shepard probe of a linear field at a particle reproduces it to the kernel's symmetry; the flux is sum V u
@@ -317,10 +322,11 @@ TYPED_TEST(StepKernels, ManufacturedFieldAndItsErrors) {
     EXPECT_NEAR(g(i, 1), k * std::sin(k * x(i, 0)) * std::cos(k * x(i, 1)), 1e-13);
   }
   // exact operators give zero errors; a Laplacian off by one f gives sum f^2
-  Kokkos::parallel_for("Isph::Test::lap", Kokkos::RangePolicy<Space>(0, f.n), KOKKOS_LAMBDA(int i) {
-    f.div(i) = -2.0 * k * k * f.p(i);
-    f.V(i) = f.div(i) + f.p(i);
-  });
+  Kokkos::parallel_for(
+      "Isph::Test::lap", Kokkos::RangePolicy<Space>(0, f.n), KOKKOS_LAMBDA(int i) {
+        f.div(i) = -2.0 * k * k * f.p(i);
+        f.V(i) = f.div(i) + f.p(i);
+      });
   const auto e = manufacturedErrors(Space(), f.n, 2.0 * k * k, ConstScalarView<Mem>(f.p), ConstPointView<2, Mem>(f.grad), ConstPointView<2, Mem>(f.grad),
                                     ConstScalarView<Mem>(f.div), ConstScalarView<Mem>(f.div), ConstScalarView<Mem>(f.V));
   double f2 = 0.0;
@@ -331,4 +337,4 @@ TYPED_TEST(StepKernels, ManufacturedFieldAndItsErrors) {
   EXPECT_NEAR(e.std_e, f2, 1e-12);
 }
 
-} // namespace
+}  // namespace

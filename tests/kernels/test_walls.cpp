@@ -36,7 +36,10 @@ template <class Space> struct Channel {
   /// u_x = a + y in the fluid; walls: bottom (y < 0) at u_bottom with Robin beta_bottom, top likewise (< 0: no-slip).
   Channel(int m_, double a, double u_bottom, double beta_bottom, double u_top, double beta_top) : m(m_), dx(1.0 / m_) {
     w = WendlandC2<2>(1.5 * dx);
-    struct P { double x, y, u, depth, slip, ny; int kind; };
+    struct P {
+      double x, y, u, depth, slip, ny;
+      int kind;
+    };
     std::vector<P> pts;
     for (int pass = 0; pass < 2; ++pass)  // fluid, then walls
       for (int j = -layers; j < m + layers; ++j)
@@ -44,9 +47,12 @@ template <class Space> struct Channel {
           const double px = (i + 0.5) * dx, py = (j + 0.5) * dx;
           const bool fluid = j >= 0 && j < m;
           if (fluid != (pass == 0)) continue;
-          if (fluid) pts.push_back({px, py, a + py, 0.0, -1.0, 0.0, 0});
-          else if (j < 0) pts.push_back({px, py, u_bottom, -py, beta_bottom, 1.0, 1});
-          else pts.push_back({px, py, u_top, py - 1.0, beta_top, -1.0, 1});
+          if (fluid)
+            pts.push_back({px, py, a + py, 0.0, -1.0, 0.0, 0});
+          else if (j < 0)
+            pts.push_back({px, py, u_bottom, -py, beta_bottom, 1.0, 1});
+          else
+            pts.push_back({px, py, u_top, py - 1.0, beta_top, -1.0, 1});
         }
     n_points = static_cast<int>(pts.size());
     for (const auto& p : pts) n_fluid += p.kind == 0;
@@ -134,7 +140,9 @@ template <class Space> void checkMirrorExact(double a, double u_bottom, double b
 template <class Space> class WallTest : public ::testing::Test {};
 TYPED_TEST_SUITE(WallTest, IsphTest::Spaces);
 
-TYPED_TEST(WallTest, NoSlipMirrorIsExactForCouetteFlow) { checkMirrorExact<TypeParam>(0.0, 0.0, -1.0, 1.0, -1.0); }
+TYPED_TEST(WallTest, NoSlipMirrorIsExactForCouetteFlow) {
+  checkMirrorExact<TypeParam>(0.0, 0.0, -1.0, 1.0, -1.0);
+}
 
 TYPED_TEST(WallTest, RobinMirrorIsExactForLinearSlipProfiles) {
   const double beta = 4.0;  // u = 1/beta + y: -du/dn = beta u at y = 0; the top wall moves so that it holds there too
@@ -178,4 +186,4 @@ TYPED_TEST(WallTest, NeumannRowsKeepConstantsAndHolmesFindsTheFirstLayer) {
     }
 }
 
-} // namespace
+}  // namespace

@@ -29,7 +29,7 @@ template <class K> void checkKernel(const K& w) {
   }
 }
 
-} // namespace
+}  // namespace
 
 TEST(Wendland, C2NormalisedIn2D) {
   for (double h : {0.01, 0.3, 2.0}) EXPECT_NEAR(integral<2>(Isph::WendlandC2<2>(h)), 1.0, 1e-10);

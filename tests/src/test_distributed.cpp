@@ -16,14 +16,18 @@ using namespace Isph;
 
 namespace {
 
-MPI_Comm world() { return MPI_COMM_WORLD; }
+MPI_Comm world() {
+  return MPI_COMM_WORLD;
+}
 int myRank() {
   int r = 0;
   MPI_Comm_rank(world(), &r);
   return r;
 }
 
-template <class V> auto host(const V& v) { return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v); }
+template <class V> auto host(const V& v) {
+  return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+}
 
 /// Every rank's owned (gid, position, rank), on every rank.
 template <int Dim> struct Everyone {
@@ -94,8 +98,7 @@ template <int Dim> void checkMigration(const Box<Dim>& box, const Kokkos::Array<
 }
 
 /// Brute force: (gid, shift) of every particle image within the cutoff of an owned particle.
-template <int Dim> std::set<std::pair<GO, int>> requiredGhosts(const Box<Dim>& box, const Everyone<Dim>& all, const Particles<Dim>& P,
-                                                              double cutoff) {
+template <int Dim> std::set<std::pair<GO, int>> requiredGhosts(const Box<Dim>& box, const Everyone<Dim>& all, const Particles<Dim>& P, double cutoff) {
   auto x = host(P.x);
   std::set<std::pair<GO, int>> need;
   for (std::size_t k = 0; k < all.gid.size(); ++k)
@@ -152,9 +155,10 @@ template <int Dim> void checkHalo(const Box<Dim>& box, const Kokkos::Array<int, 
   // ghosts follow their owners on update
   const auto u = P.u;
   const auto g = P.gid;
-  Kokkos::parallel_for("Isph::Test::tag", Kokkos::RangePolicy<ExecSpace>(0, P.size()), KOKKOS_LAMBDA(int i) {
-    for (int d = 0; d < Dim; ++d) u(i, d) = i < P.n_owned ? IsphTest::tagU(g(i), d) : -1.0;
-  });
+  Kokkos::parallel_for(
+      "Isph::Test::tag", Kokkos::RangePolicy<ExecSpace>(0, P.size()), KOKKOS_LAMBDA(int i) {
+        for (int d = 0; d < Dim; ++d) u(i, d) = i < P.n_owned ? IsphTest::tagU(g(i), d) : -1.0;
+      });
   halo.update(P.u);
   auto hu = host(P.u);
   for (int i = P.n_owned; i < P.size(); ++i)
@@ -178,12 +182,13 @@ template <int Dim> void checkOperators(const Box<Dim>& box, const Kokkos::Array<
     ScalarView<MemSpace> f("Isph::Test::f", P.size());
     const auto x = P.x;
     const auto u = P.u;
-    Kokkos::parallel_for("Isph::Test::field", Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i) {
-      double s = 1.0;
-      for (int d = 0; d < Dim; ++d) s *= Kokkos::Experimental::sin(2.0 * M_PI * x(i, d) / box.length(d) + d);
-      f(i) = s;
-      for (int d = 0; d < Dim; ++d) u(i, d) = Kokkos::Experimental::cos(2.0 * M_PI * x(i, (d + 1) % Dim) / box.length(d));
-    });
+    Kokkos::parallel_for(
+        "Isph::Test::field", Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i) {
+          double s = 1.0;
+          for (int d = 0; d < Dim; ++d) s *= Kokkos::Experimental::sin(2.0 * M_PI * x(i, d) / box.length(d) + d);
+          f(i) = s;
+          for (int d = 0; d < Dim; ++d) u(i, d) = Kokkos::Experimental::cos(2.0 * M_PI * x(i, (d + 1) % Dim) / box.length(d));
+        });
     disc.halo().update(f);
     disc.halo().update(P.u);
     PointView<Dim, MemSpace> grad("Isph::Test::grad", P.n_owned);
@@ -236,9 +241,11 @@ template <int Dim> void checkOperators(const Box<Dim>& box, const Kokkos::Array<
   for (const auto& kv : distributed.row) EXPECT_NEAR(kv.second.back(), kv.second[1], 1e-10 * scale[1]);
 }
 
-} // namespace
+}  // namespace
 
-TEST(Distributed, MigrationConservesParticlesAndFields2D) { checkMigration<2>(Box<2>{{0.0, 0.0}, {2.0, 1.0}, {true, true}}, {40, 20}); }
+TEST(Distributed, MigrationConservesParticlesAndFields2D) {
+  checkMigration<2>(Box<2>{{0.0, 0.0}, {2.0, 1.0}, {true, true}}, {40, 20});
+}
 TEST(Distributed, MigrationConservesParticlesAndFields3D) {
   checkMigration<3>(Box<3>{{0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, {true, true, true}}, {12, 12, 12});
 }
@@ -249,5 +256,9 @@ TEST(Distributed, HaloHasExactlyTheNeededGhosts2D) {
 TEST(Distributed, HaloHasExactlyTheNeededGhosts3D) {
   checkHalo<3>(Box<3>{{0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, {true, true, true}}, {12, 12, 12}, 0.26);
 }
-TEST(Distributed, OperatorsEqualOneRank2D) { checkOperators<2>(Box<2>{{0.0, 0.0}, {2.0, 1.0}, {true, true}}, {48, 24}); }
-TEST(Distributed, OperatorsEqualOneRank3D) { checkOperators<3>(Box<3>{{0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, {true, true, true}}, {14, 14, 14}); }
+TEST(Distributed, OperatorsEqualOneRank2D) {
+  checkOperators<2>(Box<2>{{0.0, 0.0}, {2.0, 1.0}, {true, true}}, {48, 24});
+}
+TEST(Distributed, OperatorsEqualOneRank3D) {
+  checkOperators<3>(Box<3>{{0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, {true, true, true}}, {14, 14, 14});
+}

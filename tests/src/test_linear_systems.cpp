@@ -15,7 +15,9 @@ using namespace Isph;
 
 namespace {
 
-template <class V> auto host(const V& v) { return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v); }
+template <class V> auto host(const V& v) {
+  return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+}
 
 Teuchos::ParameterList systemParams(const std::string& solver) {
   Teuchos::ParameterList p;
@@ -53,10 +55,11 @@ Solution solveOn(MPI_Comm comm) {
   ColumnsView coords("Isph::Test::coords", n, 2);
   const auto x = P.x;
   const auto gid = P.gid;
-  Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
-    coords(i, 0) = x(i, 0);
-    coords(i, 1) = x(i, 1);
-  });
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+        coords(i, 0) = x(i, 0);
+        coords(i, 1) = x(i, 1);
+      });
   int pin = -1;  // the owner of global id 0 pins it
   {
     auto g = host(P.gid);
@@ -75,11 +78,12 @@ Solution solveOn(MPI_Comm comm) {
 
   // exact fields (with ghosts) and their discrete images under the kernels
   ScalarView<MemSpace> pe("Isph::Test::pe", P.size()), lap_pe("Isph::Test::lap", n), u0("Isph::Test::u0", P.size()), u1("Isph::Test::u1", P.size());
-  Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, P.size()), KOKKOS_LAMBDA(int i) {
-    pe(i) = Kokkos::Experimental::sin(x(i, 0)) * Kokkos::Experimental::cos(2.0 * x(i, 1));
-    u0(i) = Kokkos::Experimental::cos(x(i, 1));
-    u1(i) = Kokkos::Experimental::sin(x(i, 0) + x(i, 1));
-  });
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<ExecSpace>(0, P.size()), KOKKOS_LAMBDA(int i) {
+        pe(i) = Kokkos::Experimental::sin(x(i, 0)) * Kokkos::Experimental::cos(2.0 * x(i, 1));
+        u0(i) = Kokkos::Experimental::cos(x(i, 1));
+        u1(i) = Kokkos::Experimental::sin(x(i, 0) + x(i, 1));
+      });
   disc.laplacian(P, pe, lap_pe);
   ScalarView<MemSpace> lap_u0("Isph::Test::lu0", n), lap_u1("Isph::Test::lu1", n);
   disc.laplacian(P, u0, lap_u0);
@@ -87,21 +91,23 @@ Solution solveOn(MPI_Comm comm) {
 
   // Poisson, discrete right-hand side -L p_e: the solution is p_e up to a constant
   ColumnsView b("Isph::Test::b", n, 1), sol("Isph::Test::sol", n, 1), b2("Isph::Test::b2", n, 1), sol2("Isph::Test::sol2", n, 1);
-  Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
-    b(i, 0) = -lap_pe(i);
-    b2(i, 0) = 5.0 * pe(i);  // -laplacian of p_e, analytically
-  });
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+        b(i, 0) = -lap_pe(i);
+        b2(i, 0) = 5.0 * pe(i);  // -laplacian of p_e, analytically
+      });
   const auto s1 = sys.solvePoisson(b, sol);
   const auto s2 = sys.solvePoisson(b2, sol2);
   EXPECT_TRUE(s1.converged && s2.converged);
   // Helmholtz, two columns at once: rhs (I - cL) u
   ColumnsView hb("Isph::Test::hb", n, 2), hx("Isph::Test::hx", n, 2), hu("Isph::Test::hu", n, 2), hy("Isph::Test::hy", n, 2);
-  Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
-    hb(i, 0) = u0(i) - c * lap_u0(i);
-    hb(i, 1) = u1(i) - c * lap_u1(i);
-    hu(i, 0) = u0(i);
-    hu(i, 1) = u1(i);
-  });
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+        hb(i, 0) = u0(i) - c * lap_u0(i);
+        hb(i, 1) = u1(i) - c * lap_u1(i);
+        hu(i, 0) = u0(i);
+        hu(i, 1) = u1(i);
+      });
   sys.applyHelmholtz(hu, hy);
   const auto s3 = sys.solveHelmholtz(hb, hx);
   EXPECT_TRUE(s3.converged);
@@ -144,15 +150,15 @@ Solution solveOn(MPI_Comm comm) {
   return out;
 }
 
-} // namespace
+}  // namespace
 
 TEST(LinearSystems, PoissonAndHelmholtzSolveAndAgreeWithOneRank) {
   const Solution d = solveOn(MPI_COMM_WORLD);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank == 0)
-    std::printf("  poisson: %d iterations, discrete-rhs error %.2e, analytic-rhs error %.2e; helmholtz: %d iterations, error %.2e\n",
-                d.poisson_iterations, d.error_discrete, d.error_analytic, d.helmholtz_iterations, d.error_helmholtz);
+    std::printf("  poisson: %d iterations, discrete-rhs error %.2e, analytic-rhs error %.2e; helmholtz: %d iterations, error %.2e\n", d.poisson_iterations,
+                d.error_discrete, d.error_analytic, d.helmholtz_iterations, d.error_helmholtz);
   EXPECT_LT(d.error_apply, 1e-12) << "assembled Helmholtz matrix applies as the kernels";
   EXPECT_LT(d.error_discrete, 1e-8) << "GMRES + MueLu recovers the discrete solution";
   EXPECT_LT(d.error_helmholtz, 1e-9);

@@ -69,7 +69,7 @@ Teuchos::ParameterList systemParams() {
   return p;
 }
 
-} // namespace
+}  // namespace
 
 /// Steps `solver` once (building everything), records two more, and checks what they did.
 template <class Solver> void checkTwoSteps(Solver& solver) {
@@ -110,13 +110,14 @@ TEST(StepHygiene, NoDeepCopyOrLargeAllocationAfterTheFirstStep) {
   {
     const auto x = P.x, u = P.u;
     const auto p = P.p;
-    Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i) {
-      double xi[2] = {x(i, 0), x(i, 1)}, ue[2];
-      flow.velocity(xi, 0.0, ue);
-      u(i, 0) = ue[0];
-      u(i, 1) = ue[1];
-      p(i) = flow.pressure(xi, 0.0);
-    });
+    Kokkos::parallel_for(
+        Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i) {
+          double xi[2] = {x(i, 0), x(i, 1)}, ue[2];
+          flow.velocity(xi, 0.0, ue);
+          u(i, 0) = ue[0];
+          u(i, 1) = ue[1];
+          p(i) = flow.pressure(xi, 0.0);
+        });
   }
   ProjectionSettings s;
   s.dt = 0.02;
@@ -154,5 +155,9 @@ void walledChannel(bool move) {
   checkTwoSteps(solver);
 }
 
-TEST(StepHygiene, WalledChannelLagrangian) { walledChannel(true); }
-TEST(StepHygiene, WalledChannelFixedParticles) { walledChannel(false); }
+TEST(StepHygiene, WalledChannelLagrangian) {
+  walledChannel(true);
+}
+TEST(StepHygiene, WalledChannelFixedParticles) {
+  walledChannel(false);
+}
