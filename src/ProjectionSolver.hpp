@@ -364,13 +364,7 @@ private:
 
   void record(const SolveStats& s, IterationCount& count, const char* what) {
     count.add(s);
-    if (!s.converged) {
-      char tol[32];
-      std::snprintf(tol, sizeof tol, "%.3e", s.achieved_tolerance);
-      fail(what,
-           std::string(what) + (s.message.empty() ? " solve did not converge (" + std::to_string(s.iterations) + " iterations, achieved tolerance " + tol + ")"
-                                                  : " solve failed: " + s.message));
-    }
+    fail(what, solveCheck(s, what));
   }
 
   /// f -= sum V f / sum V over the owned fluid particles of all ranks, from the first `n_apply`

@@ -2,14 +2,25 @@
 #pragma once
 /// \brief The step's health checks over all ranks (the local reductions are kernels/FieldChecks.hpp).
 /// Each returns what went wrong, "" when nothing did, and the same on every rank.
+#include "LinearSystems.hpp"
 #include "Particles.hpp"
 #include <kernels/FieldChecks.hpp>
 #include <kernels/NeighborList.hpp>
 #include <cmath>
+#include <cstdio>
 #include <mpi.h>
 #include <string>
 
 namespace Isph {
+
+/// A solve that did not converge or threw (the library's message).
+inline std::string solveCheck(const SolveStats& s, const std::string& what) {
+  if (s.converged) return "";
+  if (!s.message.empty()) return what + " solve failed: " + s.message;
+  char tol[32];
+  std::snprintf(tol, sizeof tol, "%.3e", s.achieved_tolerance);
+  return what + " solve did not converge (" + std::to_string(s.iterations) + " iterations, achieved tolerance " + tol + ")";
+}
 
 /// NaN or Inf in the owned rows 0 ... n - 1 of v (n x columns).
 template <class View> std::string nonFiniteCheck(MPI_Comm comm, int n, const View& v, const std::string& what) {
