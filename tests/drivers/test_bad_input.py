@@ -57,6 +57,7 @@ cases = [
     ([tg, "--set", "time.dt=-0.1"], "time.dt must be >= 0"),
     ([tg, "--set", "time.cfl=0"], "time.cfl must be > 0 when time.dt is 0"),
     ([tg, "--set", "time.theta=0.2"], "time.theta must be 0 (explicit viscous term) or in [0.5, 1]"),
+    ([tg, "--set", "particles.move=false", "--set", "time.theta=0"], "particles.move = false puts the advection term in the implicit velocity rows"),
     ([tg, "--set", "kernel.h_over_dx=0.8"], "kernel.h_over_dx must be in [1, 4]"),
     ([tg, "--set", "kernel.name=cubic"], "kernel.name must be wendland_c2 or wendland_c4"),
     ([tg, "--set", "resolution=8", "--set", "kernel.h_over_dx=2.5"], "must not exceed half the periodic box"),
