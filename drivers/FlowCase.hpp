@@ -13,6 +13,7 @@
 #include "Scene.hpp"
 #include <kernels/Box.hpp>
 #include <src/FlowDiagnostics.hpp>
+#include <src/RunState.hpp>
 #include <src/Yaml.hpp>
 #include <memory>
 #include <string>
@@ -30,8 +31,13 @@ public:
   virtual double length() const = 0;
   /// The initial particles, distributed over comm (collective).
   virtual Particles<Dim> particles(MPI_Comm comm) = 0;
+  /// Lattice sites (an upper bound of the particles), before any is made: the memory preflight.
+  virtual double sites() const = 0;
   /// Fields of the report's error section (e.g. fluid and wall site counts).
   virtual void report(YamlNode&) const {}
+  /// What it has counted, for a checkpoint, and back at a restart.
+  virtual void save(RunState&) const {}
+  virtual void restore(const RunState&) {}
 };
 
 /// What a run is measured against, and what it starts from.
@@ -48,6 +54,9 @@ public:
   virtual void observe(MPI_Comm, const Particles<Dim>&, double) {}
   /// The reference's own fields of the report's error section (collective).
   virtual void report(YamlNode&, MPI_Comm, const Particles<Dim>&, double) const {}
+  /// What it has observed (e.g. an error history), for a checkpoint, and back at a restart.
+  virtual void save(RunState&) const {}
+  virtual void restore(const RunState&) {}
 };
 
 /// A decaying flow's energy may never exceed its initial value (and its decay is checked); a

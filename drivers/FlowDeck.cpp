@@ -124,6 +124,8 @@ void flowParameters(Teuchos::ParameterList& p, double viscosity, double time_end
   p.sublist("checks").set("energy_growth", 2.0,
                           "stop when the kinetic energy exceeds this times its scale (decaying flows: the initial energy; driven flows: U^2/2)");
   p.sublist("checks").set("neighbor_factor", 4.0, "stop when a particle has this many times the neighbours of a uniform lattice");
+  p.sublist("memory").set("check", true, "estimate the peak memory per rank before allocating and stop (exit 2) if the node cannot hold it; false: try anyway");
+  p.sublist("memory").set("available_gib", 0.0, "memory per rank the preflight may use, GiB (0: the node's MemAvailable shared by its ranks)");
   p.sublist("solver").set("helmholtz", solverDefaults("GMRES"), "Helmholtz predictor: solver, preconditioner.reuse, Belos, MueLu");
   Teuchos::ParameterList poisson = solverDefaults("GMRES");
   poisson.set(
@@ -197,6 +199,9 @@ FlowSettings readFlowSettings(const Teuchos::ParameterList& d) {
   s.checkpoint_every = d.sublist("checkpoint").get<int>("every");
   s.energy_growth = d.sublist("checks").get<double>("energy_growth");
   s.neighbor_factor = d.sublist("checks").get<double>("neighbor_factor");
+  s.memory_check = d.sublist("memory").get<bool>("check");
+  s.memory_available_gib = d.sublist("memory").get<double>("available_gib");
+  require(s.memory_available_gib >= 0.0, "memory.available_gib must be >= 0 (0: from the node)");
   require(s.checkpoint_every >= 0, "checkpoint.every must be >= 0");
   require(s.energy_growth > 1.0, "checks.energy_growth must be > 1");
   require(s.neighbor_factor > 1.0, "checks.neighbor_factor must be > 1");

@@ -37,6 +37,9 @@ struct FlowSettings {
   WallDistanceMethod wall_distance = WallDistanceMethod::Normals;
   RobinWalls wall_robin = RobinWalls::Mirror;
   double wall_min_distance = 0.25;  ///< in spacings
+  // the memory preflight
+  bool memory_check = true;
+  double memory_available_gib = 0.0;  ///< per rank; 0: the node's MemAvailable shared by its ranks
   std::optional<BenchmarkSettings> benchmark;
 };
 

@@ -51,6 +51,8 @@ void reportBody(YamlNode& r, const RunSummary& s, bool fom) {
     sv["preconditioner_setup_s"] = its->setup_s;
     sv["solve_s"] = its->solve_s;
   }
+  r["memory"]["estimated_peak_bytes_per_rank"] = s.memory_estimate;
+  r["memory"]["peak_bytes_max_rank"] = s.memory_peak;
   r["neighbors"]["rebuilds"] = s.rebuilds;
   r["neighbors"]["repartitions"] = s.repartitions;
   if (fom) {

@@ -21,6 +21,7 @@ struct RunSummary {
   double ke_initial = 0.0, ke_final = 0.0, divergence = 0.0;
   bool decaying = true, ke_monotone = true;
   double total_s = 0.0, loop_s = 0.0;
+  double memory_estimate = 0.0, memory_peak = 0.0;  ///< bytes per rank: the preflight's estimate, the measured peak (max rank)
   std::vector<std::string> phase_names;
   std::vector<PhaseTimer::Stats> phases;
   IterationCount helmholtz, poisson;

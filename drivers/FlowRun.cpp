@@ -6,7 +6,9 @@
 #include "ReportFiles.hpp"
 #include <src/Checkpoint.hpp>
 #include <src/ParticleOutput.hpp>
+#include <src/MemoryUse.hpp>
 #include <src/ProjectionSolver.hpp>
+#include <src/TestHooks.hpp>
 #include <cmath>
 #include <cstdio>
 
@@ -76,8 +78,28 @@ Particles<Dim> startingParticles(MPI_Comm comm, const RunOptions& options, const
   restart.step = h.step;
   restart.time = h.time;
   restart.boxes = h.boxes;
+  restart.run = h.run;
   ke_initial = h.kinetic_energy_initial;
   return particlesFromCheckpoint<Dim>(data, rank);
+}
+
+/// Before anything particle-sized exists: the run's estimated peak memory per rank against what
+/// the node has (DeckError naming what to change); returns the estimate for the report.
+template <int Dim> double memoryPreflight(MPI_Comm comm, const FlowSettings& s, const FlowCase<Dim>& c) {
+  int ranks = 1;
+  MPI_Comm_size(comm, &ranks);
+  const double rc = 2.0 * s.h_over_dx + s.skin, ball = Dim == 2 ? M_PI * rc * rc : 4.0 / 3.0 * M_PI * rc * rc * rc;  // pairs per particle
+  const double per_rank = c.geometry->sites() / ranks, needed = estimatedPeakBytes(per_rank, ball);
+  const double available = s.memory_available_gib > 0.0 ? s.memory_available_gib * 1073741824.0 : availableBytesPerRank(comm);
+  if (s.memory_check && available > 0.0 && needed > available) {
+    char msg[600];
+    std::snprintf(msg, sizeof msg,
+                  "memory: the run needs about %.3g GiB per rank (%.3g particles per rank on %d ranks, %.0f neighbours each), %.3g GiB are available per "
+                  "rank: lower resolution, use more ranks or nodes, or --set memory.check=false to try anyway",
+                  needed / 1073741824.0, per_rank, ranks, ball, available / 1073741824.0);
+    throw DeckError(msg);
+  }
+  return needed;
 }
 
 /// After every step: the fluid's kinetic energy finite and below checks.energy_growth times the
@@ -99,6 +121,8 @@ public:
                  " (checks.energy_growth = " + std::to_string(growth_) + ")";
     return failure_.empty();
   }
+  void save(RunState& r) const { r.put("energy.monotone", monotone_ ? 1.0 : 0.0); }
+  void restore(const RunState& r) { monotone_ = r.scalar("energy.monotone", 1.0) != 0.0; }
   double initial() const { return initial_; }
   bool finite() const { return finite_; }
   bool monotone() const { return monotone_; }
@@ -110,15 +134,49 @@ private:
   bool finite_ = true, monotone_ = true;
 };
 
-/// The solver's state as a checkpoint DIR/name; `back` steps undone (a completed bad step).
-template <int Dim, class Solver> void writeCheckpoint(MPI_Comm comm, const std::string& path, Solver& solver, double dt, double ke_initial, int back) {
+/// What the run keeps besides the solver (the phase timer, the energy checks, the output series,
+/// the case's pieces, the restarts): saved in every checkpoint, put back at a restart, so a
+/// restarted run reports what the uninterrupted one would.
+template <int Dim> struct RunRecord {
+  FlowCase<Dim>& c;
+  PhaseTimer& timer;
+  EnergyWatch& energy;
+  ParticleOutput<Dim>* output;
+  int restarts = 0, restarted_from = -1;
+
+  template <class Solver> RunState save(const Solver& solver) const {
+    RunState r;
+    solver.save(r);
+    r.put("timer.seconds", timer.allSeconds());
+    energy.save(r);
+    c.geometry->save(r);
+    c.reference->save(r);
+    if (output) output->save(r);
+    r.put("restarts", restarts);
+    return r;
+  }
+  void restore(const RunState& r, int step) {
+    if (r.has("timer.seconds")) timer.setSeconds(r.get("timer.seconds"));
+    energy.restore(r);
+    c.geometry->restore(r);
+    c.reference->restore(r);
+    if (output) output->resume(r, step);
+    restarts = static_cast<int>(r.scalar("restarts", 0)) + 1;
+    restarted_from = step;
+  }
+};
+
+/// The solver's state and the run's record as the checkpoint `path`.
+template <int Dim, class Solver>
+void writeCheckpoint(MPI_Comm comm, const std::string& path, Solver& solver, double dt, double ke_initial, const RunRecord<Dim>& record) {
   CheckpointHeader h;
   h.dimension = Dim;
-  h.step = solver.steps() - back;
-  h.time = solver.time() - back * dt;
+  h.step = solver.steps();
+  h.time = solver.time();
   h.dt = dt;
   h.kinetic_energy_initial = ke_initial;
   h.boxes = solver.partitionBoxes();
+  h.run = record.save(solver);
   writeCheckpointFile(comm, path, h, checkpointData(solver.particles()));
 }
 
@@ -127,9 +185,10 @@ template <class Solver> void progressLine(const std::string& scene, int n, int s
                elapsed / n * (steps - n), solver.helmholtzIterations().max, solver.poissonIterations().max);
 }
 
-/// Wall times of a run: its start, the step loop, the timed steps and the warm-up (benchmark).
+/// Wall times of a run: its start, the step loop, the timed steps and the warm-up (benchmark);
+/// and the preflight's memory estimate per rank.
 struct RunTimes {
-  double start, loop_s, timed_s, warmup_s;
+  double start, loop_s, timed_s, warmup_s, memory_estimate;
 };
 
 /// What the finished run reports, gathered over ranks.
@@ -166,6 +225,8 @@ RunSummary summarize(MPI_Comm comm, const std::string& scene, const FlowSettings
   sum.complete = solver.steps() == plan.steps;
   sum.failure = solver.failed() ? solver.failure() : energy.failure();
   sum.loop_s = times.loop_s;
+  sum.memory_estimate = times.memory_estimate;
+  sum.memory_peak = memoryHighWater(comm).max_rank_bytes;
   sum.total_s = MPI_Wtime() - times.start;
   return sum;
 }
@@ -190,7 +251,7 @@ template <class Solver> BenchmarkFigures benchmarkFigures(Solver& solver, const 
 /// rank 0. Returns the exit code.
 template <int Dim, class Solver>
 int reportRun(MPI_Comm comm, const std::string& scene, const FlowSettings& s, const Teuchos::ParameterList& deck, const RunOptions& options, FlowCase<Dim>& c,
-              Solver& solver, const PhaseTimer& timer, const EnergyWatch& energy, const StepPlan& plan, const RunTimes& times) {
+              Solver& solver, const PhaseTimer& timer, const EnergyWatch& energy, const RunRecord<Dim>& record, const StepPlan& plan, const RunTimes& times) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   const FlowErrors err = c.reference->errors(comm, solver.particles(), solver.time());
@@ -207,10 +268,17 @@ int reportRun(MPI_Comm comm, const std::string& scene, const FlowSettings& s, co
   c.geometry->report(e);
   c.reference->report(e, comm, solver.particles(), solver.time());
   reportBody(r, sum, !s.benchmark);
+  if (record.restarts > 0) {
+    r["restart"]["from_step"] = record.restarted_from;
+    r["restart"]["restarts"] = record.restarts;
+  }
   bool valid = sum.valid();
   if (s.benchmark) valid = benchmarkSection(comm, r, *s.benchmark, sum, benchmarkFigures(solver, times, err)) && valid;
   r["valid"] = valid;
-  if (!sum.valid()) r["failure"] = sum.converged ? (sum.finite ? "run stopped early" : "non-finite fields") : sum.failure;
+  if (!sum.valid()) {
+    r["failure"] = sum.converged ? (sum.finite ? "run stopped early" : "non-finite fields") : sum.failure;
+    r["failure_state"] = "the last good step (the state the failing step started from), with or without --output";
+  }
   if (rank == 0) {
     if (!sum.valid()) std::fprintf(stderr, "isph %s: FAILED: %s\n", scene.c_str(), sum.converged ? "non-finite fields" : sum.failure.c_str());
     std::fprintf(stderr, "isph %s: %lld particles, %d steps, velocity error %.3e (relative %.3e), %.2f s\n", scene.c_str(), sum.particles, sum.steps,
@@ -238,6 +306,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
   require(s.checkpoint_every == 0 || !options.output_dir.empty(), "checkpoint.every > 0 needs --output DIR");
   require(s.output_every == 0 || !options.output_dir.empty(), "output.every > 0 needs --output DIR");
   if (!options.output_dir.empty()) makeOutputDirectory(comm, options.output_dir);
+  const double memory_estimate = memoryPreflight(comm, s, c);
   RestartPoint restart;
   double ke_restart = 0.0;
   Particles<Dim> P = startingParticles(comm, options, plan, c, restart, ke_restart);
@@ -246,14 +315,17 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
   ProjectionSolver<Dim, Kernel> solver(comm, c.geometry->box(), w, projectionSettings(s, c, plan.dt, dx), sol.sublist("helmholtz"), sol.sublist("poisson"),
                                        std::move(P), timer, restart);
   std::unique_ptr<ParticleOutput<Dim>> output;
-  if (s.output_every > 0) {
-    output = std::make_unique<ParticleOutput<Dim>>(comm, options.output_dir);
-    auto t = timer.time("output");
-    output->write(solver.particles(), 0, 0.0);
-  }
+  if (s.output_every > 0) output = std::make_unique<ParticleOutput<Dim>>(comm, options.output_dir);
   const double ke_now = fluidHealth(comm, solver.particles()).first;
   const double ke_initial = options.restart.empty() ? ke_now : ke_restart;
   EnergyWatch energy(ke_now, ke_initial, s.energy_growth, c.energyScale(ke_initial), c.energyScaleName());
+  RunRecord<Dim> record{c, timer, energy, output.get()};
+  if (!options.restart.empty()) {
+    record.restore(restart.run, restart.step);  // continues the report and the output series
+  } else if (output) {
+    auto t = timer.time("output");
+    output->write(solver.particles(), 0, 0.0);
+  }
 
   // the step loop: step, check, observe, checkpoint, output, progress
   const double loop_start = MPI_Wtime();
@@ -270,25 +342,26 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
       if (energy.check(comm, solver.particles(), n)) c.reference->observe(comm, solver.particles(), solver.time());
     }
     if (!energy.failure().empty()) break;
-    if (s.checkpoint_every > 0 && !solver.failed() && (n % s.checkpoint_every == 0 || n == plan.steps)) {
-      auto t = timer.time("checkpoint");
-      writeCheckpoint<Dim>(comm, options.output_dir + "/checkpoint.h5", solver, plan.dt, ke_initial, 0);
-      solver.requestRebuild();  // a run restarted from here starts with a rebuild: so does this one
-    }
-    if (output && (n % s.output_every == 0 || n == plan.steps)) {
+    if (output && (n % s.output_every == 0 || n == plan.steps)) {  // before the checkpoint, which lists it
       auto t = timer.time("output");
       output->write(solver.particles(), n, solver.time());
     }
+    if (s.checkpoint_every > 0 && !solver.failed() && (n % s.checkpoint_every == 0 || n == plan.steps)) {
+      auto t = timer.time("checkpoint");
+      writeCheckpoint<Dim>(comm, options.output_dir + "/checkpoint.h5", solver, plan.dt, ke_initial, record);
+      solver.requestRebuild();  // a run restarted from here starts with a rebuild: so does this one
+    }
     if (rank == 0 && s.progress_every > 0 && (n % s.progress_every == 0 || n == plan.steps))
       progressLine(scene, n, plan.steps, MPI_Wtime() - loop_start, solver);
+    testKillPoint("ISPH_TEST_KILL_AFTER_STEP", n);  // the restart tests' SIGKILL
   }
   const double loop_s = MPI_Wtime() - loop_start, timed_s = MPI_Wtime() - timed_start;
-  if ((solver.failed() || !energy.failure().empty()) && !options.output_dir.empty()) {  // the last good state, for a look or a restart
+  if (solver.failed() || !energy.failure().empty()) {  // the report and last_good.h5 describe the last good step
     solver.restoreStepStart();
-    writeCheckpoint<Dim>(comm, options.output_dir + "/last_good.h5", solver, plan.dt, ke_initial, solver.failed() ? 0 : 1);
+    if (!options.output_dir.empty()) writeCheckpoint<Dim>(comm, options.output_dir + "/last_good.h5", solver, plan.dt, ke_initial, record);
   }
 
-  return reportRun(comm, scene, s, deck, options, c, solver, timer, energy, plan, {t_start, loop_s, timed_s, warmup_s});
+  return reportRun(comm, scene, s, deck, options, c, solver, timer, energy, record, plan, {t_start, loop_s, timed_s, warmup_s, memory_estimate});
 }
 
 }  // namespace

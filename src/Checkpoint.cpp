@@ -30,6 +30,54 @@ template <class T> std::vector<T> readAttribute(hid_t file, const char* name, hi
   H5Aclose(a);
   return v;
 }
+/// Rank 0's data on every rank (attributes must be written alike by all).
+template <class T> void broadcast(MPI_Comm comm, std::vector<T>& v, MPI_Datatype type) {
+  long long n = static_cast<long long>(v.size());
+  MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, comm);
+  v.resize(static_cast<std::size_t>(n));
+  if (n > 0) MPI_Bcast(v.data(), static_cast<int>(n), type, 0, comm);
+}
+
+/// The run state (rank 0's) as three attributes: the keys (one per line), each key's length, the values.
+void writeRunState(MPI_Comm comm, hid_t file, const RunState& run) {
+  std::vector<char> keys;
+  std::vector<long long> lengths;
+  std::vector<double> values;
+  for (const auto& [key, v] : run.entries()) {
+    keys.insert(keys.end(), key.begin(), key.end());
+    keys.push_back('\n');
+    lengths.push_back(static_cast<long long>(v.size()));
+    values.insert(values.end(), v.begin(), v.end());
+  }
+  broadcast(comm, keys, MPI_CHAR);
+  broadcast(comm, lengths, MPI_LONG_LONG);
+  broadcast(comm, values, MPI_DOUBLE);
+  if (keys.empty()) return;
+  attribute(file, "run_keys", H5T_NATIVE_CHAR, keys.data(), keys.size());
+  attribute(file, "run_lengths", H5T_NATIVE_LLONG, lengths.data(), lengths.size());
+  if (!values.empty()) attribute(file, "run_values", H5T_NATIVE_DOUBLE, values.data(), values.size());
+}
+
+RunState readRunState(hid_t file) {
+  RunState run;
+  if (H5Aexists(file, "run_keys") <= 0) return run;
+  const auto chars = readAttribute<char>(file, "run_keys", H5T_NATIVE_CHAR);
+  const auto lengths = readAttribute<long long>(file, "run_lengths", H5T_NATIVE_LLONG);
+  const auto values = H5Aexists(file, "run_values") > 0 ? readAttribute<double>(file, "run_values", H5T_NATIVE_DOUBLE) : std::vector<double>();
+  std::size_t at = 0, k = 0;
+  std::string key;
+  for (char c : chars) {
+    if (c != '\n') {
+      key += c;
+      continue;
+    }
+    if (k >= lengths.size() || at + lengths[k] > values.size()) throw std::runtime_error("checkpoint's run state is inconsistent");
+    run.put(key, std::vector<double>(values.begin() + at, values.begin() + at + lengths[k]));
+    at += lengths[k++];
+    key.clear();
+  }
+  return run;
+}
 }  // namespace
 
 void writeCheckpointFile(MPI_Comm comm, const std::string& path, const CheckpointHeader& h, const CheckpointData& d) {
@@ -64,6 +112,7 @@ void writeCheckpointFile(MPI_Comm comm, const std::string& path, const Checkpoin
   attribute(file, "time_dt_energy0", H5T_NATIVE_DOUBLE, doubles, 3);
   attribute(file, "rank_counts", H5T_NATIVE_LLONG, counts.data(), counts.size());
   if (!h.boxes.empty()) attribute(file, "partition_boxes", H5T_NATIVE_DOUBLE, h.boxes.data(), h.boxes.size());
+  writeRunState(comm, file, h.run);
   check(H5Fclose(file), "close checkpoint");
   MPI_Barrier(comm);  // every rank's part is on disk before the old checkpoint is replaced
   if (rank == 0 && std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "'");
@@ -87,6 +136,7 @@ CheckpointHeader readCheckpointFile(MPI_Comm comm, const std::string& path, Chec
   h.dt = doubles.at(1);
   h.kinetic_energy_initial = doubles.at(2);
   if (H5Aexists(file, "partition_boxes") > 0) h.boxes = readAttribute<double>(file, "partition_boxes", H5T_NATIVE_DOUBLE);
+  h.run = readRunState(file);
   long long total = 0;
   for (auto c : counts) total += c;
   long long offset = 0, n = 0;

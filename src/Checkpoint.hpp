@@ -4,6 +4,7 @@
 /// temporary name and renamed, so a kill at any moment leaves the last complete checkpoint),
 /// and reading them back for a restart at the same or another rank count.
 #include "Particles.hpp"
+#include "RunState.hpp"
 #include <mpi.h>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@ struct CheckpointHeader {
   int dimension = 0, step = 0, ranks = 0;
   double time = 0.0, dt = 0.0, kinetic_energy_initial = 0.0;
   std::vector<double> boxes;  ///< the partition's boxes, ranks x 2 x dimension (empty: none)
+  RunState run;               ///< what the run has accumulated (empty in checkpoints written before it existed)
 };
 
 /// Host copy of this rank's owned particles, Dim components per vector.

@@ -122,8 +122,28 @@ Teuchos::ParameterList readDeckFile(const std::string& path) {
   return parseDeckText(text.str(), path);
 }
 
+namespace {
+/// A deck is the one top-level map `isph`: any other top-level key is named (the YAML parser
+/// would say "Parser failure", or drop a scalar one silently).
+void checkTopLevel(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.empty() || std::isspace(static_cast<unsigned char>(line[0])) || line[0] == '#' || line[0] == '-' || line[0] == '.') continue;
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) continue;  // not a key: the parser will say what it is
+    std::string key = line.substr(0, colon);
+    while (!key.empty() && std::isspace(static_cast<unsigned char>(key.back()))) key.pop_back();
+    if (key != "isph" && key.find_first_of("\"'{[") == std::string::npos)
+      throw DeckError("deck '" + name + "' has the top-level key '" + key + "' (line " + std::to_string(number) +
+                      "): a deck has the one top-level map `isph`, with every key inside it");
+  }
+}
+}  // namespace
+
 Teuchos::ParameterList parseDeckText(const std::string& text, const std::string& name) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw DeckError("deck '" + name + "' is empty");
+  checkTopLevel(text, name);
   try {
     auto list = Teuchos::getParametersFromYamlString(text);
     return *list;

@@ -60,6 +60,16 @@ struct IterationCount {
     solve_s += s.solve_seconds;
   }
   double mean() const { return count ? static_cast<double>(sum) / count : 0.0; }
+  std::vector<double> values() const { return {double(min), double(max), double(sum), double(count), setup_s, solve_s}; }
+  void setValues(const std::vector<double>& v) {
+    if (v.size() != 6) return;
+    min = static_cast<int>(v[0]);
+    max = static_cast<int>(v[1]);
+    sum = static_cast<long long>(v[2]);
+    count = static_cast<long long>(v[3]);
+    setup_s = v[4];
+    solve_s = v[5];
+  }
 };
 
 /// How the Poisson system of a fully periodic box loses its constant null space.

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ParticleOutput.hpp"
 #include "Hdf5Rows.hpp"
+#include "TestHooks.hpp"
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
+#include <dirent.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace Isph {
 
@@ -20,7 +23,7 @@ void makeOutputDirectory(MPI_Comm comm, const std::string& dir) {
   if (!ok) throw std::runtime_error("cannot create output directory '" + dir + "': " + std::strerror(errno));
 }
 
-long long writeParticleFile(MPI_Comm comm, const std::string& path, const OutputFields& f, double time) {
+long long writeParticleFile(MPI_Comm comm, const std::string& path, const OutputFields& f, double time, int step) {
   long long n = static_cast<long long>(f.p.size()), offset = 0, total = 0;
   MPI_Exscan(&n, &offset, 1, MPI_LONG_LONG, MPI_SUM, comm);
   MPI_Allreduce(&n, &total, 1, MPI_LONG_LONG, MPI_SUM, comm);
@@ -31,6 +34,7 @@ long long writeParticleFile(MPI_Comm comm, const std::string& path, const Output
   const hid_t file = Hdf5::createCollective(comm, tmp);
   Hdf5::writeRows(file, "positions", H5T_NATIVE_DOUBLE, f.x.data(), offset, n, total, 3);
   Hdf5::writeRows(file, "velocity", H5T_NATIVE_DOUBLE, f.u.data(), offset, n, total, 3);
+  if (step >= 0) testKillPoint("ISPH_TEST_KILL_IN_OUTPUT", step);
   Hdf5::writeRows(file, "pressure", H5T_NATIVE_DOUBLE, f.p.data(), offset, n, total, 1);
   Hdf5::writeRows(file, "gid", H5T_NATIVE_LLONG, f.gid.data(), offset, n, total, 1);
   Hdf5::writeRows(file, "rank", H5T_NATIVE_INT, f.rank.data(), offset, n, total, 1);
@@ -45,6 +49,34 @@ long long writeParticleFile(MPI_Comm comm, const std::string& path, const Output
   if (rank == 0 && std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "'");
   MPI_Barrier(comm);
   return total;
+}
+
+void resumeSeries(const std::string& dir, int step, std::vector<std::pair<int, double>>& steps, std::vector<long long>& counts) {
+  if (DIR* d = ::opendir(dir.c_str())) {
+    std::vector<std::string> doomed;
+    while (const dirent* e = ::readdir(d)) {
+      const std::string name = e->d_name;
+      int n = -1;
+      char ext[8] = {};
+      if (std::sscanf(name.c_str(), "particles_%d.%7s", &n, ext) == 2 && n >= 0) {
+        const std::string rest = name.substr(name.find('.') + 1);
+        const bool tmp = rest.size() > 4 && rest.compare(rest.size() - 4, 4, ".tmp") == 0;
+        if (tmp || (n > step && (rest == "h5" || rest == "xmf"))) doomed.push_back(dir + "/" + name);
+      }
+    }
+    ::closedir(d);
+    for (const auto& f : doomed) std::remove(f.c_str());
+  }
+  std::vector<std::pair<int, double>> kept_steps;
+  std::vector<long long> kept_counts;
+  for (std::size_t k = 0; k < steps.size(); ++k)
+    if (::access((dir + "/particles_" + std::to_string(steps[k].first) + ".h5").c_str(), R_OK) == 0) {
+      kept_steps.push_back(steps[k]);
+      kept_counts.push_back(counts[k]);
+    }
+  steps = kept_steps;
+  counts = kept_counts;
+  if (!steps.empty()) writeXdmf(dir, steps, counts);
 }
 
 void writeXdmf(const std::string& dir, const std::vector<std::pair<int, double>>& steps, const std::vector<long long>& counts) {

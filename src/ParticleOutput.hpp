@@ -4,6 +4,7 @@
 /// parallel HDF5 (positions, velocity, pressure, gid, rank, kind; 2D padded to 3 components), an XDMF
 /// file per step, and a temporal collection particles.xmf over all steps so far.
 #include "Particles.hpp"
+#include "RunState.hpp"
 #include <mpi.h>
 #include <string>
 #include <vector>
@@ -18,9 +19,14 @@ struct OutputFields {
 };
 
 /// Writes `fields` of every rank into `path` (collective); returns the global particle count.
-long long writeParticleFile(MPI_Comm comm, const std::string& path, const OutputFields& fields, double time);
+/// (`step` for the tests' kill hook ISPH_TEST_KILL_IN_OUTPUT: the job dies halfway through that write.)
+long long writeParticleFile(MPI_Comm comm, const std::string& path, const OutputFields& fields, double time, int step = -1);
 /// particles_<step>.xmf and the collection particles.xmf (rank 0 only).
 void writeXdmf(const std::string& dir, const std::vector<std::pair<int, double>>& steps, const std::vector<long long>& counts);
+/// At a restart from `step` (rank 0): removes the particle files of later steps (written after
+/// the checkpoint, before the run stopped) and half-written ones (*.tmp), and drops series
+/// entries whose file is gone; rewrites particles.xmf for what is left.
+void resumeSeries(const std::string& dir, int step, std::vector<std::pair<int, double>>& steps, std::vector<long long>& counts);
 
 template <int Dim> class ParticleOutput {
 public:
@@ -49,10 +55,31 @@ public:
       f.p[i] = p(i);
       f.gid[i] = g(i);
     }
-    const long long total = writeParticleFile(comm_, dir_ + "/particles_" + std::to_string(step) + ".h5", f, time);
+    const long long total = writeParticleFile(comm_, dir_ + "/particles_" + std::to_string(step) + ".h5", f, time, step);
     steps_.emplace_back(step, time);
     counts_.push_back(total);
     if (rank_ == 0) writeXdmf(dir_, steps_, counts_);
+  }
+
+  /// The series written so far (step, time, particles per file), for a checkpoint.
+  void save(RunState& r) const {
+    std::vector<double> v;
+    for (std::size_t k = 0; k < steps_.size(); ++k) v.insert(v.end(), {double(steps_[k].first), steps_[k].second, double(counts_[k])});
+    r.put("output.series", v);
+  }
+  /// A restarted run continues the series of the run it resumes (from `step`).
+  void resume(const RunState& r, int step) {
+    steps_.clear();
+    counts_.clear();
+    if (r.has("output.series")) {
+      const auto& v = r.get("output.series");
+      for (std::size_t k = 0; k + 2 < v.size(); k += 3)
+        if (static_cast<int>(v[k]) <= step) {
+          steps_.emplace_back(static_cast<int>(v[k]), v[k + 1]);
+          counts_.push_back(static_cast<long long>(v[k + 2]));
+        }
+    }
+    if (rank_ == 0) resumeSeries(dir_, step, steps_, counts_);
   }
 
 private:

@@ -38,6 +38,11 @@ public:
   double seconds(const std::string& phase) const { return seconds_[index(phase)]; }
   const std::vector<std::string>& names() const { return names_; }
   void reset() { std::fill(seconds_.begin(), seconds_.end(), 0.0); }
+  /// This rank's seconds per phase (a checkpoint keeps them), and putting them back.
+  const std::vector<double>& allSeconds() const { return seconds_; }
+  void setSeconds(const std::vector<double>& s) {
+    if (s.size() == seconds_.size()) seconds_ = s;
+  }
 
   struct Stats {
     double min, mean, max;

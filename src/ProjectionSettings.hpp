@@ -3,6 +3,7 @@
 /// \brief What the projection solver is told: its physical and numerical settings, where a
 /// restarted run resumes, and the names of its phases (the timers the report lists).
 #include "LinearSystems.hpp"
+#include "RunState.hpp"
 #include "StepMode.hpp"
 #include <kernels/WallDistance.hpp>
 #include <string>
@@ -37,6 +38,7 @@ struct RestartPoint {
   int step = 0;
   double time = 0.0;
   std::vector<double> boxes;  ///< the partition to keep (same rank count); empty: repartition
+  RunState run;               ///< the solver's counters so far (ProjectionSolver::save)
 };
 
 inline std::vector<std::string> projectionPhases() {

@@ -56,6 +56,7 @@ public:
     MPI_Comm_size(comm, &ranks_);
     if (const std::string why = unsupported(mode_); !why.empty()) throw std::invalid_argument(why);
     if (mode_.walled()) disc_.setWalls(s_.wall_distance, s_.wall_min_distance, s_.wall_robin == RobinWalls::BoundaryForce);
+    restoreCounters(restart.run);
     if (!restart.boxes.empty()) {  // resume on the partition the checkpoint was written with
       partitioner_.setBoxes(restart.boxes);
     } else if (ranks_ > 1) {  // one rank has nothing to balance
@@ -66,6 +67,7 @@ public:
 
   /// One time step, phases in order.
   void step() {
+    step_completed_ = false;
     // 1. neighbours: a new halo, list and matrix pattern when the skin is used up; else the
     //    ghosts follow their owners
     if (rebuildDue()) rebuild();
@@ -120,6 +122,7 @@ public:
     if (failed()) return;
     time_ += s_.dt;
     ++steps_;
+    step_completed_ = true;
   }
 
   Particles<Dim>& particles() { return P_; }
@@ -128,9 +131,22 @@ public:
   /// from it does exactly what this one does).
   void requestRebuild() { force_rebuild_ = true; }
   std::vector<double> partitionBoxes() const { return partitioner_.hasBoxes() ? partitioner_.boxes() : std::vector<double>(); }
-  /// Puts back the state the current step started from (after a failed step), owned particles.
+  /// The counters a report accumulates (iterations, rebuilds, repartitions), for a checkpoint.
+  void save(RunState& r) const {
+    r.put("solver.helmholtz", helmholtz_its_.values());
+    r.put("solver.poisson", poisson_its_.values());
+    r.put("solver.rebuilds_repartitions", {double(rebuilds_), double(repartitions_)});
+  }
+  /// Puts back the state the current step started from (after a failed step): the owned
+  /// particles, and the time and step count if the step had completed. The solver then stands at
+  /// the last good step.
   void restoreStepStart() {
     if (!step_started_) return;
+    step_started_ = false;
+    if (step_completed_) {
+      time_ -= s_.dt;
+      --steps_;
+    }
     Isph::restoreStepStart(ExecSpace(), P_.n_owned, cpoints(w_.x_old), w_.un, ConstScalarView<MemSpace>(w_.p_old), P_.x, P_.u, P_.p);
   }
   const Discretization<Dim, Kernel>& discretization() const { return disc_; }
@@ -189,6 +205,15 @@ private:
   bool rebuildDue() const {
     if (!mode_.lagrangian()) return force_rebuild_;  // fixed particles: one list for the whole run
     return force_rebuild_ || s_.rebuild_every_step || 2.0 * (max_displacement_ + 0.5 * s_.dt * max_speed_) >= skin_;
+  }
+
+  void restoreCounters(const RunState& r) {
+    if (r.has("solver.helmholtz")) helmholtz_its_.setValues(r.get("solver.helmholtz"));
+    if (r.has("solver.poisson")) poisson_its_.setValues(r.get("solver.poisson"));
+    if (r.has("solver.rebuilds_repartitions")) {
+      rebuilds_ = static_cast<int>(r.get("solver.rebuilds_repartitions").at(0));
+      repartitions_ = static_cast<int>(r.get("solver.rebuilds_repartitions").at(1));
+    }
   }
 
   void moveToMidpoint() {
@@ -389,7 +414,7 @@ private:
   StepWork<Dim> w_;
   double time_ = 0.0, max_displacement_ = 0.0, divergence_ = 0.0, max_speed_ = 0.0, skin_ = 0.0;
   int steps_ = 0, rebuilds_ = 0, repartitions_ = 0, last_poisson_iterations_ = 0;
-  bool force_rebuild_ = true, step_started_ = false;
+  bool force_rebuild_ = true, step_started_ = false, step_completed_ = false;
   bool geometry_current_ = false;  ///< volumes, corrections and pressure rows are those of the current positions
   IterationCount helmholtz_its_, poisson_its_;
   std::string failure_;

@@ -48,6 +48,20 @@ public:
     }
   }
 
+  void save(RunState& r) const override {
+    std::vector<double> h;
+    for (const auto& [t, e] : history_) h.insert(h.end(), {t, e});
+    r.put("reference.history", h);
+    r.put("reference.next_sample", next_sample_);
+  }
+  void restore(const RunState& r) override {
+    if (!r.has("reference.history")) return;
+    const auto& h = r.get("reference.history");
+    history_.clear();
+    for (std::size_t k = 0; k + 1 < h.size(); k += 2) history_.emplace_back(h[k], h[k + 1]);
+    next_sample_ = static_cast<int>(r.scalar("reference.next_sample", 0));
+  }
+
 private:
   Field field_;
   ExactUse use_;

@@ -24,6 +24,7 @@ public:
   Box<Dim> box() const override { return Box<Dim>::periodicCube(0.0, length_); }
   double spacing() const override { return length_ / resolution_; }
   double length() const override { return length_; }
+  double sites() const override { return std::pow(static_cast<double>(resolution_), Dim); }
   Particles<Dim> particles(MPI_Comm comm) override {
     return makeLatticeParticles<Dim>(comm, box(), uniformCounts<Dim>(resolution_), perturbation_, 1, InitialLayout::Blocks);
   }

@@ -57,6 +57,11 @@ public:
   Box<Dim> box() const override { return box_; }
   double spacing() const override { return dx_; }
   double length() const override { return length_; }
+  double sites() const override {
+    double n = 1.0;
+    for (int a = 0; a < Dim; ++a) n *= sites_[a];
+    return n;
+  }
   Particles<Dim> particles(MPI_Comm comm) override {
     const Geometry<Dim> geometry(solids_, box_, thickness_);
     Particles<Dim> P = makeWalledParticles<Dim>(comm, box_, fluid_box_, sites_, dx_, thickness_, geometry, counts_);
@@ -66,6 +71,12 @@ public:
   void report(YamlNode& e) const override {
     e["fluid_sites"] = counts_.fluid;
     e["wall_sites"] = counts_.wall;
+  }
+  void save(RunState& r) const override { r.put("geometry.sites", {double(counts_.fluid), double(counts_.wall)}); }
+  void restore(const RunState& r) override {
+    if (!r.has("geometry.sites")) return;
+    counts_.fluid = static_cast<long long>(r.get("geometry.sites").at(0));
+    counts_.wall = static_cast<long long>(r.get("geometry.sites").at(1));
   }
 
 private:

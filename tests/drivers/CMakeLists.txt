@@ -33,6 +33,12 @@ set_tests_properties(driver.detection PROPERTIES LABELS "driver;robustness" ENVI
 add_test(NAME driver.restart
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes/taylor_green_2d.yaml)
 set_tests_properties(driver.restart PROPERTIES LABELS "driver;robustness;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900)
+add_test(NAME driver.restart_continuity
+         COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_restart_continuity.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes)
+set_tests_properties(driver.restart_continuity PROPERTIES LABELS "driver;restart;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900)
+add_test(NAME driver.memory
+         COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_memory.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes)
+set_tests_properties(driver.memory PROPERTIES LABELS "driver;memory" ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 600)
 add_test(NAME driver.extreme
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_extreme.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes/taylor_green_2d.yaml)
 set_tests_properties(driver.extreme PROPERTIES LABELS "driver;robustness;solver" ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900)

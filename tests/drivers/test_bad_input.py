@@ -32,6 +32,8 @@ cases = [
     ([deck(b"\x00\x01\x02\xff\xfe")], "not a valid YAML deck"),
     ([deck("isph:\n  scene: taylor_green_2d\n   resolution: 3\n")], "not a valid YAML deck"),  # bad indentation
     ([deck("just a sentence\n")], "not a valid YAML deck"),
+    ([deck(TG + "zzz_unknown_section:\n  a: 1\n")], "has the top-level key 'zzz_unknown_section' (line 3): a deck has the one top-level map `isph`"),
+    ([deck(TG + "extra: 3\n")], "has the top-level key 'extra'"),
     # scene
     ([deck("isph:\n  resolution: 32\n")], "no `scene: NAME` key"),
     ([deck("isph:\n  scene: taylor_green\n")], "did you mean 'taylor_green_2d'"),

@@ -24,4 +24,14 @@ for sets, message in cases:
     failed_step = int(failure.split(",")[0].split()[1]) if failure.startswith("step ") else -1
     good = flowtest.last_files.get("last_good.h5")
     check(good == failed_step - 1, f"{' '.join(sets)}: last_good.h5 holds step {good} (the step before the failure, {failed_step - 1})")
+# a failed run reports the same state (the last good step) with and without --output
+import subprocess, yaml
+sets = base + ["time.dt=1.0", "fluid.viscosity=0.001", "time.end=20"]  # fails in step 2
+_, with_output, _ = run(isph, deck, sets)
+p = subprocess.run([isph, deck] + sum((["--set", s] for s in sets), []), capture_output=True, text=True, env=flowtest.ENV, timeout=600)
+without = yaml.safe_load(p.stdout)["isph"]
+same = all(with_output[k] == without[k] for k in ("error", "steps", "time_end", "energy", "failure"))
+check(p.returncode == 1 and same and with_output["steps"] > 0, f"failed run: the same report with and without --output (error {with_output['error']['velocity_rms']:.6e} "
+      f"vs {without['error']['velocity_rms']:.6e}, steps {with_output['steps']} vs {without['steps']})")
+check("last good step" in with_output.get("failure_state", ""), "the report says which state it describes")
 finish("detection")
