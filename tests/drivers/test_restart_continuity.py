@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """A restarted run is the same run: killed with SIGKILL (once, twice, and with a half-written
 newest particle file) and restarted into the same folder, it writes a report equal to the
-uninterrupted run's in every field but wall times (and says it was restarted), and the same
+uninterrupted run's in every field but wall times and the measured peak memory (and says it was restarted), and the same
 output series (file list, XDMF times, particle fields at every step). A periodic and a walled
 scene, at 1 and 2 ranks."""
 import os, re, subprocess, sys, tempfile
@@ -16,7 +16,8 @@ CASES = {
     "poiseuille_2d": ["resolution=16", "time.end=0.25"],  # 16 steps, walls, error history
 }
 COMMON = ["checkpoint.every=4", "output.every=2"]
-WALL_TIMES = {"time", "fom", "build", "preconditioner_setup_s", "solve_s", "restart"}
+# wall times and the process's measured peak memory are measurements of the process, not of the run's state
+WALL_TIMES = {"time", "fom", "build", "preconditioner_setup_s", "solve_s", "restart", "peak_bytes_max_rank"}
 
 
 def cmd(scene, out, np_, extra=()):
