@@ -199,7 +199,9 @@ RunSummary summarize(MPI_Comm comm, const std::string& scene, const FlowSettings
   sum.scene = scene;
   sum.dimension = Dim;
   MPI_Comm_size(comm, &sum.ranks);
-  std::tie(sum.particles, sum.fluid_particles) = solver.globalCounts();
+  const auto counts = solver.globalCounts();
+  sum.particles = counts[0];
+  sum.fluid_particles = counts[1];
   sum.resolution = s.resolution;
   sum.steps = solver.steps();
   sum.dt = plan.dt;
@@ -238,7 +240,7 @@ template <class Solver> BenchmarkFigures benchmarkFigures(Solver& solver, const 
   f.warmup_s = times.warmup_s;
   f.setup_s = MPI_Wtime() - times.start - times.timed_s - times.warmup_s;
   f.velocity_rms_relative = err.velocity_rms_relative;
-  f.pairs = static_cast<double>(solver.globalPairs());
+  f.pairs = static_cast<double>(solver.globalCounts()[2]);
   f.helmholtz_levels = solver.helmholtzLevels();
   f.poisson_levels = solver.poissonLevels();
   std::tie(f.reproduce_difference, f.reproduce_same_iterations) = solver.reproducePoisson();

@@ -41,6 +41,26 @@ struct RestartPoint {
   RunState run;               ///< the solver's counters so far (ProjectionSolver::save)
 };
 
+/// What the solver counts over a run (the report's solver and neighbour figures); a checkpoint
+/// keeps it, so a restarted run goes on counting where the interrupted one stopped.
+struct SolverCounts {
+  IterationCount helmholtz, poisson;
+  int rebuilds = 0, repartitions = 0;
+  void save(RunState& r) const {
+    r.put("solver.helmholtz", helmholtz.values());
+    r.put("solver.poisson", poisson.values());
+    r.put("solver.rebuilds_repartitions", {double(rebuilds), double(repartitions)});
+  }
+  void restore(const RunState& r) {
+    if (r.has("solver.helmholtz")) helmholtz.setValues(r.get("solver.helmholtz"));
+    if (r.has("solver.poisson")) poisson.setValues(r.get("solver.poisson"));
+    if (r.has("solver.rebuilds_repartitions")) {
+      rebuilds = static_cast<int>(r.get("solver.rebuilds_repartitions").at(0));
+      repartitions = static_cast<int>(r.get("solver.rebuilds_repartitions").at(1));
+    }
+  }
+};
+
 inline std::vector<std::string> projectionPhases() {
   return {"repartition", "migrate", "neighbors", "halo", "correction", "walls", "helmholtz", "poisson", "projection", "advection", "diagnostics", "output"};
 }

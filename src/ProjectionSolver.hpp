@@ -29,6 +29,7 @@
 #include "PhaseTimer.hpp"
 #include "ProjectionSettings.hpp"
 #include "StepChecks.hpp"
+#include "WeightedMean.hpp"
 #include "StepMode.hpp"
 #include "StepWork.hpp"
 #include <kernels/Advection.hpp>
@@ -40,7 +41,7 @@
 #include <kernels/ShiftCorrection.hpp>
 #include <kernels/StepStart.hpp>
 #include <kernels/VelocityCorrection.hpp>
-#include <kernels/WeightedMean.hpp>
+#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -56,7 +57,7 @@ public:
     MPI_Comm_size(comm, &ranks_);
     if (const std::string why = unsupported(mode_); !why.empty()) throw std::invalid_argument(why);
     if (mode_.walled()) disc_.setWalls(s_.wall_distance, s_.wall_min_distance, s_.wall_robin == RobinWalls::BoundaryForce);
-    restoreCounters(restart.run);
+    counts_.restore(restart.run);
     if (!restart.boxes.empty()) {  // resume on the partition the checkpoint was written with
       partitioner_.setBoxes(restart.boxes);
     } else if (ranks_ > 1) {  // one rank has nothing to balance
@@ -126,17 +127,12 @@ public:
   }
 
   Particles<Dim>& particles() { return P_; }
-  const StepMode& mode() const { return mode_; }
   /// The next step starts with a neighbour rebuild (after a checkpoint, so that a run restarted
   /// from it does exactly what this one does).
   void requestRebuild() { force_rebuild_ = true; }
   std::vector<double> partitionBoxes() const { return partitioner_.hasBoxes() ? partitioner_.boxes() : std::vector<double>(); }
-  /// The counters a report accumulates (iterations, rebuilds, repartitions), for a checkpoint.
-  void save(RunState& r) const {
-    r.put("solver.helmholtz", helmholtz_its_.values());
-    r.put("solver.poisson", poisson_its_.values());
-    r.put("solver.rebuilds_repartitions", {double(rebuilds_), double(repartitions_)});
-  }
+  /// The counters a report accumulates, for a checkpoint.
+  void save(RunState& r) const { counts_.save(r); }
   /// Puts back the state the current step started from (after a failed step): the owned
   /// particles, and the time and step count if the step had completed. The solver then stands at
   /// the last good step.
@@ -152,10 +148,10 @@ public:
   const Discretization<Dim, Kernel>& discretization() const { return disc_; }
   double time() const { return time_; }
   int steps() const { return steps_; }
-  int rebuilds() const { return rebuilds_; }
-  int repartitions() const { return repartitions_; }
-  const IterationCount& helmholtzIterations() const { return helmholtz_its_; }
-  const IterationCount& poissonIterations() const { return poisson_its_; }
+  int rebuilds() const { return counts_.rebuilds; }
+  int repartitions() const { return counts_.repartitions; }
+  const IterationCount& helmholtzIterations() const { return counts_.helmholtz; }
+  const IterationCount& poissonIterations() const { return counts_.poisson; }
   bool failed() const { return !failure_.empty(); }
   const std::string& failure() const { return failure_; }
   /// Solves the last Poisson system again from the same right-hand side and zero guess: the
@@ -173,19 +169,12 @@ public:
   /// Rows and nonzeros per multigrid level (finest first) of the current hierarchies.
   std::vector<std::pair<double, double>> helmholtzLevels() const { return sys_.helmholtzLevels(); }
   std::vector<std::pair<double, double>> poissonLevels() const { return sys_.poissonLevels(); }
-  /// Owned particles and owned fluid particles, summed over ranks.
-  std::pair<long long, long long> globalCounts() const {
-    long long c[2] = {P_.n_owned, disc_.numFluid()};
-    MPI_Allreduce(MPI_IN_PLACE, c, 2, MPI_LONG_LONG, MPI_SUM, comm_);
-    return {c[0], c[1]};
+  /// Owned particles, owned fluid particles and neighbour pairs of the owned rows, summed over ranks.
+  std::array<long long, 3> globalCounts() const {
+    std::array<long long, 3> c{P_.n_owned, disc_.numFluid(), static_cast<long long>(disc_.neighbors().numPairs())};
+    MPI_Allreduce(MPI_IN_PLACE, c.data(), 3, MPI_LONG_LONG, MPI_SUM, comm_);
+    return c;
   }
-  /// Neighbour pairs of the owned rows, summed over ranks (for the bandwidth model).
-  long long globalPairs() const {
-    long long p = static_cast<long long>(disc_.neighbors().numPairs());
-    MPI_Allreduce(MPI_IN_PLACE, &p, 1, MPI_LONG_LONG, MPI_SUM, comm_);
-    return p;
-  }
-
   /// What is left of the divergence constraint after the last projection,
   /// max |div u^{n+1} - dt/2 tr(grad u grad u)| h / |u|_max (a diagnostic).
   double divergenceAfterProjection() const { return divergence_; }
@@ -207,15 +196,6 @@ private:
     return force_rebuild_ || s_.rebuild_every_step || 2.0 * (max_displacement_ + 0.5 * s_.dt * max_speed_) >= skin_;
   }
 
-  void restoreCounters(const RunState& r) {
-    if (r.has("solver.helmholtz")) helmholtz_its_.setValues(r.get("solver.helmholtz"));
-    if (r.has("solver.poisson")) poisson_its_.setValues(r.get("solver.poisson"));
-    if (r.has("solver.rebuilds_repartitions")) {
-      rebuilds_ = static_cast<int>(r.get("solver.rebuilds_repartitions").at(0));
-      repartitions_ = static_cast<int>(r.get("solver.rebuilds_repartitions").at(1));
-    }
-  }
-
   void moveToMidpoint() {
     const int moving = mode_.lagrangian() ? disc_.numFluid() : 0;  // walls stay where they are
     beginStep(ExecSpace(), P_.n_owned, moving, 0.5 * s_.dt, P_.x, cpoints(P_.u), ConstScalarView<MemSpace>(P_.p), w_.x_old, w_.un, w_.p_old);
@@ -223,12 +203,12 @@ private:
   }
 
   void rebuild() {
-    ++rebuilds_;
+    ++counts_.rebuilds;
     wrapIntoBox(ExecSpace(), P_.n_owned, box_, P_.x);
     if (ranks_ > 1 && steps_ > 0) {
       if (loadImbalance(comm_, P_.n_owned) > s_.imbalance_threshold) {
         auto t = timer_.time("repartition");
-        ++repartitions_;
+        ++counts_.repartitions;
         migrate(comm_, P_, Kokkos::View<const int*, MemSpace>(partitioner_.partition(P_)));
       } else {
         auto t = timer_.time("migrate");  // particles that crossed into another rank's box
@@ -304,7 +284,7 @@ private:
     for (int d = 0; d < 3; ++d) terms.g[d] = s_.body_force[d];
     if (terms.r > 0.0) sys_.applyHelmholtz(w_.un, w_.au);
     helmholtzRhs(ExecSpace(), n, disc_.numFluid(), terms, w_.un, w_.au, cpoints(w_.grad), cpoints(w_.known), w_.rhs);
-    record(sys_.solveHelmholtz(w_.rhs, w_.ustar_cols), helmholtz_its_, "Helmholtz");
+    record(sys_.solveHelmholtz(w_.rhs, w_.ustar_cols), counts_.helmholtz, "Helmholtz");
   }
 
   void pressureIncrement() {
@@ -321,7 +301,7 @@ private:
     sys_.fillPoisson(mode_.separatePoissonRows() ? w_.poisson_rows : w_.rows);
     const auto st = sys_.solvePoisson(w_.b, w_.dp_cols);
     last_poisson_iterations_ = st.iterations;
-    record(st, poisson_its_, "Poisson");
+    record(st, counts_.poisson, "Poisson");
   }
 
   void correct() {
@@ -392,13 +372,10 @@ private:
     fail(what, solveCheck(s, what));
   }
 
-  /// f -= sum V f / sum V over the owned fluid particles of all ranks, from the first `n_apply`
-  /// owned rows (all by default: a constant shift keeps the walls' Neumann rows satisfied).
+  /// f -= its volume-weighted mean over the owned fluid rows of all ranks, applied to the first
+  /// `n_apply` owned rows (all by default: a constant shift keeps the walls' Neumann rows satisfied).
   template <class View> void removeWeightedMean(const View& f, int n_apply = -1) {
-    const auto sums = volumeWeightedSums(ExecSpace(), disc_.numFluid(), ConstScalarView<MemSpace>(P_.volume), f);
-    double local[2] = {sums.first, sums.second}, global[2];
-    MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, comm_);
-    subtractConstant(ExecSpace(), n_apply < 0 ? P_.n_owned : n_apply, global[0] / global[1], f);
+    removeVolumeWeightedMean(comm_, disc_.numFluid(), n_apply < 0 ? P_.n_owned : n_apply, P_.volume, f);
   }
 
   MPI_Comm comm_;
@@ -413,10 +390,10 @@ private:
   PhaseTimer& timer_;
   StepWork<Dim> w_;
   double time_ = 0.0, max_displacement_ = 0.0, divergence_ = 0.0, max_speed_ = 0.0, skin_ = 0.0;
-  int steps_ = 0, rebuilds_ = 0, repartitions_ = 0, last_poisson_iterations_ = 0;
+  int steps_ = 0, last_poisson_iterations_ = 0;
   bool force_rebuild_ = true, step_started_ = false, step_completed_ = false;
   bool geometry_current_ = false;  ///< volumes, corrections and pressure rows are those of the current positions
-  IterationCount helmholtz_its_, poisson_its_;
+  SolverCounts counts_;
   std::string failure_;
 };
 
