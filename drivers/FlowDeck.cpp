@@ -10,6 +10,11 @@ const Choices<bool>& rebuildPolicies() {
   static const Choices<bool> c{{"skin", false}, {"every_step", true}};
   return c;
 }
+/// auto: Chebyshev below helmholtzChebyshevLimit() explicit viscous limits, multigrid above.
+const Choices<int>& helmholtzPreconditioners() {
+  static const Choices<int> c{{"auto", -1}, {"amg", int(PreconditionerType::Amg)}, {"chebyshev", int(PreconditionerType::Chebyshev)}};
+  return c;
+}
 const Choices<NullSpaceTreatment::Kind>& nullSpaceTreatments() {
   static const Choices<NullSpaceTreatment::Kind> c{{"shift", NullSpaceTreatment::Kind::Shift}, {"pin", NullSpaceTreatment::Kind::Pin}};
   return c;
@@ -58,9 +63,14 @@ Teuchos::ParameterList solverDefaults(const std::string& solver) {
 
 void readSolverKeys(const Teuchos::ParameterList& deck, FlowSettings& s) {
   const auto& solver = deck.sublist("solver");
+  const int h = chosen(solver.sublist("helmholtz").sublist("preconditioner"), "type", "solver.helmholtz.preconditioner.type", helmholtzPreconditioners());
+  s.helmholtz_preconditioner = h < 0 ? std::optional<PreconditionerType>() : std::optional<PreconditionerType>(PreconditionerType(h));
   for (const char* sys : {"helmholtz", "poisson"}) {
+    Teuchos::ParameterList p = solver.sublist(sys);
+    if (std::string(sys) == "helmholtz") p.sublist("preconditioner").set("type", std::string("amg"));  // checked above
     try {
-      systemSettings(sys, solver.sublist(sys));  // the same check the solvers make
+      const SystemSettings checked = systemSettings(sys, p);  // the same check the solvers make
+      if (std::string(sys) == "poisson") s.poisson_preconditioner = checked.type;
     } catch (const std::invalid_argument& e) {
       throw DeckError(e.what());
     }
@@ -126,8 +136,14 @@ void flowParameters(Teuchos::ParameterList& p, double viscosity, double time_end
   p.sublist("checks").set("neighbor_factor", 4.0, "stop when a particle has this many times the neighbours of a uniform lattice");
   p.sublist("memory").set("check", true, "estimate the peak memory per rank before allocating and stop (exit 2) if the node cannot hold it; false: try anyway");
   p.sublist("memory").set("available_gib", 0.0, "memory per rank the preflight may use, GiB (0: the node's MemAvailable shared by its ranks)");
-  p.sublist("solver").set("helmholtz", solverDefaults("GMRES"), "Helmholtz predictor: solver, preconditioner.reuse, Belos, MueLu");
+  Teuchos::ParameterList helmholtz = solverDefaults("GMRES");
+  helmholtz.sublist("preconditioner")
+      .set("type", std::string("auto"),
+           "auto (chebyshev when dt is below 10 explicit viscous limits 0.125 h^2/nu, where the matrix is diagonally dominant; amg above), amg (MueLu "
+           "smoothed aggregation) or chebyshev (one level of Chebyshev smoothing, no hierarchy)");
+  p.sublist("solver").set("helmholtz", helmholtz, "Helmholtz predictor: solver, preconditioner.reuse and .type, Belos, MueLu");
   Teuchos::ParameterList poisson = solverDefaults("GMRES");
+  poisson.sublist("preconditioner").set("type", std::string("amg"), describeChoices(preconditionerTypes()));
   poisson.set(
       "null_space", std::string("pin"),
       "constants in the null space (periodic, or walls with Neumann pressure): pin (one row dp = 0) or shift (diagonal += null_space_shift |diagonal|)");

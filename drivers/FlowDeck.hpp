@@ -31,6 +31,8 @@ struct FlowSettings {
   double shifting = 0.0, imbalance = 1.2;
   Motion motion = Motion::Lagrangian;
   double energy_growth = 2.0, neighbor_factor = 4.0;
+  std::optional<PreconditionerType> helmholtz_preconditioner;  ///< empty: auto (helmholtzChebyshevLimit())
+  PreconditionerType poisson_preconditioner = PreconditionerType::Amg;
   NullSpaceTreatment::Kind null_space = NullSpaceTreatment::Kind::Pin;
   double null_space_shift = 1e-8;
   // walls (walled scenes only)
@@ -42,6 +44,12 @@ struct FlowSettings {
   double memory_available_gib = 0.0;  ///< per rank; 0: the node's MemAvailable shared by its ranks
   std::optional<BenchmarkSettings> benchmark;
 };
+
+/// preconditioner.type auto picks Chebyshev for the Helmholtz system below this many explicit
+/// viscous limits (measured on Taylor-Green: 3x cheaper at 5, break-even near 50; bench_3d runs at 0.12).
+constexpr double helmholtzChebyshevLimit() {
+  return 10.0;
+}
 
 /// The choices of the common keys.
 const Choices<KernelType>& kernelTypes();

@@ -48,6 +48,7 @@ void reportBody(YamlNode& r, const RunSummary& s, bool fom) {
     sv["iterations"]["min"] = its->count ? its->min : 0;
     sv["iterations"]["mean"] = its->mean();
     sv["iterations"]["max"] = its->max;
+    sv["preconditioner"] = its == &s.helmholtz ? s.helmholtz_preconditioner : s.poisson_preconditioner;
     sv["preconditioner_setup_s"] = its->setup_s;
     sv["solve_s"] = its->solve_s;
   }

@@ -25,6 +25,7 @@ struct RunSummary {
   std::vector<std::string> phase_names;
   std::vector<PhaseTimer::Stats> phases;
   IterationCount helmholtz, poisson;
+  std::string helmholtz_preconditioner = "amg", poisson_preconditioner = "amg";
   int rebuilds = 0, repartitions = 0;
   bool converged = true, finite = true, complete = true;
   std::string failure;

@@ -53,6 +53,19 @@ template <int Dim> ProjectionSettings projectionSettings(const FlowSettings& s, 
   return ps;
 }
 
+/// The Helmholtz preconditioner: the deck's, or (auto) Chebyshev when the step is below
+/// helmholtzChebyshevLimit() explicit viscous limits 0.125 h^2/nu (a diagonally dominant matrix).
+PreconditionerType helmholtzPreconditioner(const FlowSettings& s, double dt, double h) {
+  const bool dominant = dt <= helmholtzChebyshevLimit() * 0.125 * h * h / s.viscosity;
+  return s.helmholtz_preconditioner.value_or(dominant ? PreconditionerType::Chebyshev : PreconditionerType::Amg);
+}
+
+Teuchos::ParameterList helmholtzParameters(const Teuchos::ParameterList& deck, const FlowSettings& s, double dt, double h) {
+  Teuchos::ParameterList p = deck.sublist("solver").sublist("helmholtz");
+  p.sublist("preconditioner").set("type", choiceName(helmholtzPreconditioner(s, dt, h), preconditionerTypes()));
+  return p;
+}
+
 /// The particles the run starts from: the case's initial state, or the checkpoint's (then
 /// `restart` and the initial energy `ke_initial` come from it too).
 template <int Dim>
@@ -227,6 +240,8 @@ RunSummary summarize(MPI_Comm comm, const std::string& scene, const FlowSettings
   sum.complete = solver.steps() == plan.steps;
   sum.failure = solver.failed() ? solver.failure() : energy.failure();
   sum.loop_s = times.loop_s;
+  sum.helmholtz_preconditioner = choiceName(helmholtzPreconditioner(s, plan.dt, solver.discretization().kernel().h), preconditionerTypes());
+  sum.poisson_preconditioner = choiceName(s.poisson_preconditioner, preconditionerTypes());
   sum.memory_estimate = times.memory_estimate;
   sum.memory_peak = memoryHighWater(comm).max_rank_bytes;
   sum.total_s = MPI_Wtime() - times.start;
@@ -312,9 +327,9 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
   RestartPoint restart;
   double ke_restart = 0.0;
   Particles<Dim> P = startingParticles(comm, options, plan, c, restart, ke_restart);
-  const Teuchos::ParameterList& sol = deck.sublist("solver");
   const Kernel w(s.h_over_dx * dx);
-  ProjectionSolver<Dim, Kernel> solver(comm, c.geometry->box(), w, projectionSettings(s, c, plan.dt, dx), sol.sublist("helmholtz"), sol.sublist("poisson"),
+  const Teuchos::ParameterList helmholtz = helmholtzParameters(deck, s, plan.dt, w.h);
+  ProjectionSolver<Dim, Kernel> solver(comm, c.geometry->box(), w, projectionSettings(s, c, plan.dt, dx), helmholtz, deck.sublist("solver").sublist("poisson"),
                                        std::move(P), timer, restart);
   std::unique_ptr<ParticleOutput<Dim>> output;
   if (s.output_every > 0) output = std::make_unique<ParticleOutput<Dim>>(comm, options.output_dir);

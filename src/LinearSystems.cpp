@@ -136,12 +136,23 @@ const Choices<PreconditionerReuse>& preconditionerReuses() {
   return c;
 }
 
+const Choices<PreconditionerType>& preconditionerTypes() {
+  static const Choices<PreconditionerType> c{{"amg", PreconditionerType::Amg}, {"chebyshev", PreconditionerType::Chebyshev}};
+  return c;
+}
+
 SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterList& p) {
   SystemSettings s;
   s.solver = choose("solver." + name + ".solver", p.get<std::string>("solver"), krylovSolvers());
   s.reuse = choose("solver." + name + ".preconditioner.reuse", p.sublist("preconditioner").get<std::string>("reuse"), preconditionerReuses());
+  if (p.sublist("preconditioner").isParameter("type"))
+    s.type = choose("solver." + name + ".preconditioner.type", p.sublist("preconditioner").get<std::string>("type"), preconditionerTypes());
   s.belos = p.sublist("Belos");
   s.muelu = p.sublist("MueLu");
+  if (s.type == PreconditionerType::Chebyshev) {  // MueLu's one level is its "coarse" solver: a Chebyshev smoother
+    s.muelu.set("max levels", 1);
+    s.muelu.set("coarse: type", std::string("CHEBYSHEV"));
+  }
   return s;
 }
 

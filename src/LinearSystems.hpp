@@ -22,18 +22,25 @@ using ColumnsView = MultiColumnView<MemSpace>;
 enum class KrylovSolver { GMRES, CG };
 /// What happens to a system's preconditioner while the graph is unchanged.
 enum class PreconditionerReuse { Keep, Refresh, Rebuild };
+/// MueLu smoothed-aggregation multigrid, or (for diagonally dominant systems: a Helmholtz
+/// predictor at time steps near the explicit viscous limit) one level of Chebyshev smoothing,
+/// which needs no hierarchy.
+enum class PreconditionerType { Amg, Chebyshev };
 
 /// One system's solver settings, read and checked once (systemSettings()).
 struct SystemSettings {
   KrylovSolver solver = KrylovSolver::GMRES;
   PreconditionerReuse reuse = PreconditionerReuse::Keep;
-  Teuchos::ParameterList belos, muelu;  ///< passed to the libraries as given
+  PreconditionerType type = PreconditionerType::Amg;
+  Teuchos::ParameterList belos, muelu;  ///< passed to the libraries as given (Chebyshev: MueLu on one level)
 };
 
 const Choices<KrylovSolver>& krylovSolvers();
+const Choices<PreconditionerType>& preconditionerTypes();
 const Choices<PreconditionerReuse>& preconditionerReuses();
 
-/// Reads `p` (solver: GMRES|CG, preconditioner.reuse: keep|refresh|rebuild, Belos, MueLu) of
+/// Reads `p` (solver: GMRES|CG, preconditioner.reuse: keep|refresh|rebuild, preconditioner.type:
+/// amg|chebyshev (absent: amg), Belos, MueLu) of
 /// system `name`; throws std::invalid_argument naming the key `solver.NAME....` and its options.
 SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterList& p);
 
