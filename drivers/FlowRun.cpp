@@ -240,7 +240,8 @@ RunSummary summarize(MPI_Comm comm, const std::string& scene, const FlowSettings
   sum.complete = solver.steps() == plan.steps;
   sum.failure = solver.failed() ? solver.failure() : energy.failure();
   sum.loop_s = times.loop_s;
-  sum.helmholtz_preconditioner = choiceName(helmholtzPreconditioner(s, plan.dt, solver.discretization().kernel().h), preconditionerTypes());
+  sum.helmholtz_preconditioner = s.theta == 0.0 ? "none (explicit viscous term)"
+                                                : choiceName(helmholtzPreconditioner(s, plan.dt, solver.discretization().kernel().h), preconditionerTypes());
   sum.poisson_preconditioner = choiceName(s.poisson_preconditioner, preconditionerTypes());
   sum.memory_estimate = times.memory_estimate;
   sum.memory_peak = memoryHighWater(comm).max_rank_bytes;
@@ -345,6 +346,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
   }
 
   // the step loop: step, check, observe, checkpoint, output, progress
+  const int kill_after = testKillStep("ISPH_TEST_KILL_AFTER_STEP");
   const double loop_start = MPI_Wtime();
   double timed_start = loop_start, warmup_s = 0.0;
   for (int n = solver.steps() + 1; n <= plan.steps && !solver.failed(); ++n) {
@@ -370,7 +372,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
     }
     if (rank == 0 && s.progress_every > 0 && (n % s.progress_every == 0 || n == plan.steps))
       progressLine(scene, n, plan.steps, MPI_Wtime() - loop_start, solver);
-    testKillPoint("ISPH_TEST_KILL_AFTER_STEP", n);  // the restart tests' SIGKILL
+    killIf(n == kill_after);  // the restart tests' SIGKILL
   }
   const double loop_s = MPI_Wtime() - loop_start, timed_s = MPI_Wtime() - timed_start;
   if (solver.failed() || !energy.failure().empty()) {  // the report and last_good.h5 describe the last good step

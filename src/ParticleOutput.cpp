@@ -34,7 +34,7 @@ long long writeParticleFile(MPI_Comm comm, const std::string& path, const Output
   const hid_t file = Hdf5::createCollective(comm, tmp);
   Hdf5::writeRows(file, "positions", H5T_NATIVE_DOUBLE, f.x.data(), offset, n, total, 3);
   Hdf5::writeRows(file, "velocity", H5T_NATIVE_DOUBLE, f.u.data(), offset, n, total, 3);
-  if (step >= 0) testKillPoint("ISPH_TEST_KILL_IN_OUTPUT", step);
+  if (step >= 0) killIf(step == testKillStep("ISPH_TEST_KILL_IN_OUTPUT"));  // an output step: the lookup is allowed
   Hdf5::writeRows(file, "pressure", H5T_NATIVE_DOUBLE, f.p.data(), offset, n, total, 1);
   Hdf5::writeRows(file, "gid", H5T_NATIVE_LLONG, f.gid.data(), offset, n, total, 1);
   Hdf5::writeRows(file, "rank", H5T_NATIVE_INT, f.rank.data(), offset, n, total, 1);

@@ -34,7 +34,7 @@ double wavenumber(const Teuchos::ParameterList& deck) {
 
 void periodicKeys(Teuchos::ParameterList& p, double viscosity, double time_end, int resolution, const char* amplitude_doc) {
   flowParameters(p, viscosity, time_end, resolution, "particles per side of the box [0, domain.length]^d");
-  PeriodicLattice<3>::keys(p);
+  periodicLatticeKeys(p);
   p.sublist("flow").set("amplitude", 1.0, amplitude_doc);
 }
 

@@ -8,13 +8,14 @@
 
 namespace Isph {
 
+/// Declares the piece's keys (domain.length, perturbation).
+inline void periodicLatticeKeys(Teuchos::ParameterList& p) {
+  p.sublist("domain").set("length", 2.0 * M_PI, "side of the periodic box (length units of the deck); the flow has wavenumber 2 pi / length");
+  p.set("perturbation", 0.0, "random perturbation of the initial lattice, in spacings (0 to 0.5)");
+}
+
 template <int Dim> class PeriodicLattice : public CaseGeometry<Dim> {
 public:
-  /// Declares the piece's keys.
-  static void keys(Teuchos::ParameterList& p) {
-    p.sublist("domain").set("length", 2.0 * M_PI, "side of the periodic box (length units of the deck); the flow has wavenumber 2 pi / length");
-    p.set("perturbation", 0.0, "random perturbation of the initial lattice, in spacings (0 to 0.5)");
-  }
   /// Reads and checks them (s.resolution: particles per side).
   PeriodicLattice(const FlowSettings& s, const Teuchos::ParameterList& deck)
       : length_(deck.sublist("domain").get<double>("length")), perturbation_(readPerturbation(deck)), resolution_(s.resolution) {
