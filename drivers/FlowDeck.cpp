@@ -37,17 +37,19 @@ template <class E> E chosen(const Teuchos::ParameterList& list, const std::strin
   }
 }
 
-Teuchos::ParameterList solverDefaults(const std::string& solver) {
+/// `krylov_blocks`: GMRES's basis before a restart (Belos allocates it in every solve: one
+/// vector per block and right-hand side, so it is sized from the iterations a system needs).
+Teuchos::ParameterList solverDefaults(const std::string& solver, int krylov_blocks) {
   Teuchos::ParameterList p;
   p.set("solver", solver, describeChoices(krylovSolvers()) + " (CG only for symmetric matrices)");
   p.sublist("preconditioner")
-      .set(
-          "reuse", std::string("keep"),
-          "while the graph is unchanged: keep (the last hierarchy), refresh (MueLu reuse: type; needs a pattern with no exact zeros, i.e. no skin), or rebuild");
+      .set("reuse", std::string("refresh"),
+           "between neighbour rebuilds (a new pattern every step, the same maps): keep (the hierarchy of the rebuild step), refresh (MueLu "
+           "reuse: type RAP or tP on the new matrix) or rebuild");
   Teuchos::ParameterList& b = p.sublist("Belos");
   b.set("Convergence Tolerance", 1e-10);
   b.set("Maximum Iterations", 500);
-  b.set("Num Blocks", 100);
+  b.set("Num Blocks", krylov_blocks);
   b.set("Implicit Residual Scaling", std::string("Norm of RHS"));
   b.set("Explicit Residual Scaling", std::string("Norm of RHS"));
   Teuchos::ParameterList& m = p.sublist("MueLu");
@@ -57,7 +59,7 @@ Teuchos::ParameterList solverDefaults(const std::string& solver) {
   m.set("coarse: max size", 500);
   m.set("smoother: type", std::string("RELAXATION"));
   m.sublist("smoother: params").set("relaxation: type", std::string("Symmetric Gauss-Seidel"));
-  m.set("reuse: type", std::string("RP"));
+  m.set("reuse: type", std::string("RAP"));
   return p;
 }
 
@@ -136,13 +138,13 @@ void flowParameters(Teuchos::ParameterList& p, double viscosity, double time_end
   p.sublist("checks").set("neighbor_factor", 4.0, "stop when a particle has this many times the neighbours of a uniform lattice");
   p.sublist("memory").set("check", true, "estimate the peak memory per rank before allocating and stop (exit 2) if the node cannot hold it; false: try anyway");
   p.sublist("memory").set("available_gib", 0.0, "memory per rank the preflight may use, GiB (0: the node's MemAvailable shared by its ranks)");
-  Teuchos::ParameterList helmholtz = solverDefaults("GMRES");
+  Teuchos::ParameterList helmholtz = solverDefaults("GMRES", 20);  // a handful of iterations near the explicit limit
   helmholtz.sublist("preconditioner")
       .set("type", std::string("auto"),
            "auto (chebyshev when dt is below 10 explicit viscous limits 0.125 h^2/nu, where the matrix is diagonally dominant; amg above), amg (MueLu "
            "smoothed aggregation) or chebyshev (one level of Chebyshev smoothing, no hierarchy)");
   p.sublist("solver").set("helmholtz", helmholtz, "Helmholtz predictor: solver, preconditioner.reuse and .type, Belos, MueLu");
-  Teuchos::ParameterList poisson = solverDefaults("GMRES");
+  Teuchos::ParameterList poisson = solverDefaults("GMRES", 50);
   poisson.sublist("preconditioner").set("type", std::string("amg"), describeChoices(preconditionerTypes()));
   poisson.set(
       "null_space", std::string("pin"),
@@ -169,8 +171,8 @@ void benchmarkParameters(Teuchos::ParameterList& p) {
   b.set("timed_steps", 30, "timed steps (official setting)");
   b.set("min_timed_seconds", 60.0, "the timed steps must last at least this long to be VALID (official)");
   b.set("quick", false, "true: quick_timed_steps and quick_min_timed_seconds (a VALID-for-testing run)");
-  b.set("quick_timed_steps", 5, "timed steps of the quick setting");
-  b.set("quick_min_timed_seconds", 1.0, "minimum timed duration of the quick setting");
+  b.set("quick_timed_steps", 10, "timed steps of the quick setting");
+  b.set("quick_min_timed_seconds", 0.5, "minimum timed duration of the quick setting");
   b.set("error_threshold", 1e-2, "relative RMS velocity error against the exact ABC solution must be below this");
   b.set("divergence_threshold", 1e-2, "max |div u| h / |u|max after the projection must be below this");
 }

@@ -54,6 +54,8 @@ void reportBody(YamlNode& r, const RunSummary& s, bool fom) {
   }
   r["memory"]["estimated_peak_bytes_per_rank"] = s.memory_estimate;
   r["memory"]["peak_bytes_max_rank"] = s.memory_peak;
+  r["memory"]["baseline_bytes_max_rank"] = s.memory_baseline;
+  r["memory"]["bytes_per_particle_marginal"] = s.memory_marginal;
   r["neighbors"]["rebuilds"] = s.rebuilds;
   r["neighbors"]["repartitions"] = s.repartitions;
   if (fom) {

@@ -22,6 +22,8 @@ struct RunSummary {
   bool decaying = true, ke_monotone = true;
   double total_s = 0.0, loop_s = 0.0;
   double memory_estimate = 0.0, memory_peak = 0.0;  ///< bytes per rank: the preflight's estimate, the measured peak (max rank)
+  double memory_baseline = 0.0;                     ///< bytes: the largest rank's peak before the particles existed
+  double memory_marginal = 0.0;                     ///< bytes per owned particle above that baseline (largest rank)
   std::vector<std::string> phase_names;
   std::vector<PhaseTimer::Stats> phases;
   IterationCount helmholtz, poisson;

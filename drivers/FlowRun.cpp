@@ -101,15 +101,16 @@ Particles<Dim> startingParticles(MPI_Comm comm, const RunOptions& options, const
 template <int Dim> double memoryPreflight(MPI_Comm comm, const FlowSettings& s, const FlowCase<Dim>& c) {
   int ranks = 1;
   MPI_Comm_size(comm, &ranks);
-  const double rc = 2.0 * s.h_over_dx + s.skin, ball = Dim == 2 ? M_PI * rc * rc : 4.0 / 3.0 * M_PI * rc * rc * rc;  // pairs per particle
-  const double per_rank = c.geometry->sites() / ranks, needed = estimatedPeakBytes(per_rank, ball);
+  auto ball = [](double r) { return Dim == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r; };  // pairs per particle within r spacings
+  const double support = 2.0 * s.h_over_dx, candidates = ball(support + s.skin), pairs = ball(support);
+  const double per_rank = c.geometry->sites() / ranks, needed = estimatedPeakBytes(per_rank, candidates, pairs);
   const double available = s.memory_available_gib > 0.0 ? s.memory_available_gib * 1073741824.0 : availableBytesPerRank(comm);
   if (s.memory_check && available > 0.0 && needed > available) {
     char msg[600];
     std::snprintf(msg, sizeof msg,
                   "memory: the run needs about %.3g GiB per rank (%.3g particles per rank on %d ranks, %.0f neighbours each), %.3g GiB are available per "
                   "rank: lower resolution, use more ranks or nodes, or --set memory.check=false to try anyway",
-                  needed / 1073741824.0, per_rank, ranks, ball, available / 1073741824.0);
+                  needed / 1073741824.0, per_rank, ranks, pairs, available / 1073741824.0);
     throw DeckError(msg);
   }
   return needed;
@@ -201,7 +202,7 @@ template <class Solver> void progressLine(const std::string& scene, int n, int s
 /// Wall times of a run: its start, the step loop, the timed steps and the warm-up (benchmark);
 /// and the preflight's memory estimate per rank.
 struct RunTimes {
-  double start, loop_s, timed_s, warmup_s, memory_estimate;
+  double start, loop_s, timed_s, warmup_s, memory_estimate, memory_baseline;
 };
 
 /// What the finished run reports, gathered over ranks.
@@ -245,6 +246,10 @@ RunSummary summarize(MPI_Comm comm, const std::string& scene, const FlowSettings
   sum.poisson_preconditioner = choiceName(s.poisson_preconditioner, preconditionerTypes());
   sum.memory_estimate = times.memory_estimate;
   sum.memory_peak = memoryHighWater(comm).max_rank_bytes;
+  double baseline = times.memory_baseline;
+  MPI_Allreduce(MPI_IN_PLACE, &baseline, 1, MPI_DOUBLE, MPI_MAX, comm);
+  sum.memory_baseline = baseline;
+  sum.memory_marginal = marginalBytesPerParticle(comm, times.memory_baseline, solver.particles().n_owned);
   sum.total_s = MPI_Wtime() - times.start;
   return sum;
 }
@@ -325,6 +330,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
   require(s.output_every == 0 || !options.output_dir.empty(), "output.every > 0 needs --output DIR");
   if (!options.output_dir.empty()) makeOutputDirectory(comm, options.output_dir);
   const double memory_estimate = memoryPreflight(comm, s, c);
+  const double memory_baseline = peakResidentBytes();  // before anything particle-sized
   RestartPoint restart;
   double ke_restart = 0.0;
   Particles<Dim> P = startingParticles(comm, options, plan, c, restart, ke_restart);
@@ -380,7 +386,8 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
     if (!options.output_dir.empty()) writeCheckpoint<Dim>(comm, options.output_dir + "/last_good.h5", solver, plan.dt, ke_initial, record);
   }
 
-  return reportRun(comm, scene, s, deck, options, c, solver, timer, energy, record, plan, {t_start, loop_s, timed_s, warmup_s, memory_estimate});
+  return reportRun(comm, scene, s, deck, options, c, solver, timer, energy, record, plan,
+                   {t_start, loop_s, timed_s, warmup_s, memory_estimate, memory_baseline});
 }
 
 }  // namespace

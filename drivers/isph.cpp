@@ -4,6 +4,7 @@
 #include <Kokkos_Core.hpp>
 #include <src/Deck.hpp>
 #include <cstdio>
+#include <malloc.h>
 #include <iostream>
 #include <vector>
 
@@ -59,6 +60,11 @@ int run(int argc, char** argv, int rank) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Large blocks from the heap, not from mmap: glibc returns every freed block above 32 MB to
+  // the system, so each neighbour rebuild and each multigrid setup would fault its arrays in
+  // page by page again (measured: a fifth of the 3D step's time). Freed memory is kept for reuse.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   MPI_Init(&argc, &argv);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);

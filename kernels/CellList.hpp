@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \brief Uniform cell list over the bounding box of a point set, built by Kokkos kernels
-/// (bound, bin, count, scan, fill). Cells are at least `cutoff` wide, so every pair closer than
-/// the cutoff lies in the same or adjacent cells.
+/// (bound, bin, count, scan, fill), with a copy of the positions in cell order. Cells are at
+/// least cutoff / cells_per_cutoff wide, so every pair closer than the cutoff lies within
+/// `reach` cells along each axis; half-cutoff cells (the default) look at (5/2)^3 = 15.6 cutoff
+/// volumes around a point in 3D instead of 27, and a row of cells along x is one contiguous
+/// range of the cell-ordered points.
 #include "Types.hpp"
 
 namespace Isph {
@@ -11,6 +14,7 @@ template <int Dim> struct CellGrid {
   double lo[Dim];
   double inv_size[Dim];
   int n[Dim];
+  int reach = 1;  ///< cells to search on each side
 
   KOKKOS_INLINE_FUNCTION int cellCoord(double x, int d) const {
     const int c = static_cast<int>((x - lo[d]) * inv_size[d]);
@@ -32,6 +36,7 @@ template <int Dim, class MemSpace> struct CellList {
   CellGrid<Dim> grid;
   Kokkos::View<int*, MemSpace> cell_offset;  ///< numCells + 1
   Kokkos::View<int*, MemSpace> cell_points;  ///< point indices, grouped by cell
+  PointView<Dim, MemSpace> cell_x;           ///< the points' positions in that order
 };
 
 namespace Detail {
@@ -41,7 +46,7 @@ template <int Dim> struct BoundsReducer { double lo[Dim], hi[Dim]; };
 /// Builds the cell list of the first n points of x.
 template <class ExecSpace, int Dim>
 CellList<Dim, typename ExecSpace::memory_space> buildCellList(const ExecSpace& space, const ConstPointView<Dim, typename ExecSpace::memory_space>& x, int n,
-                                                              double cutoff) {
+                                                              double cutoff, int cells_per_cutoff = 2) {
   using Mem = typename ExecSpace::memory_space;
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   CellList<Dim, Mem> list;
@@ -67,7 +72,8 @@ CellList<Dim, typename ExecSpace::memory_space> buildCellList(const ExecSpace& s
   }
   // cells a little wider than the cutoff, so that rounding in the binning cannot split a pair
   // across non-adjacent cells; coarsen if the set is so sparse that cells would outnumber points
-  double size = cutoff * (1.0 + 1e-9);
+  double size = cutoff / cells_per_cutoff * (1.0 + 1e-9);
+  g.reach = cells_per_cutoff;
   for (;;) {
     long long cells = 1;
     for (int d = 0; d < Dim; ++d) {
@@ -109,6 +115,12 @@ CellList<Dim, typename ExecSpace::memory_space> buildCellList(const ExecSpace& s
       "Isph::CellList::fill", Policy(space, 0, n), KOKKOS_LAMBDA(int i) {
         const int k = cell_of(i);
         points(offset(k) + Kokkos::atomic_fetch_add(&fill(k), 1)) = i;
+      });
+  list.cell_x = PointView<Dim, Mem>(Kokkos::view_alloc(space, Kokkos::WithoutInitializing, "Isph::CellList::x"), n);
+  const auto cx = list.cell_x;
+  Kokkos::parallel_for(
+      "Isph::CellList::positions", Policy(space, 0, n), KOKKOS_LAMBDA(int p) {
+        for (int d = 0; d < Dim; ++d) cx(p, d) = x(points(p), d);
       });
   return list;
 }

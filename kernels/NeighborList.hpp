@@ -15,23 +15,43 @@ template <class MemSpace> struct NeighborList {
 };
 
 namespace Detail {
-/// Calls f(j) for every point j in the cells around point i's cell.
+/// Calls f(begin, end) for each range of cell-ordered points around cell c: one range per row of
+/// cells along x (consecutive cells there are consecutive in the cell order).
 template <int Dim, class MemSpace, class F>
-KOKKOS_INLINE_FUNCTION void forStencil(const CellGrid<Dim>& g, const Kokkos::View<int*, MemSpace>& offset, const Kokkos::View<int*, MemSpace>& points,
-                                       const int c[Dim], const F& f) {
-  constexpr int nstencil = Dim == 2 ? 9 : 27;
-  for (int s = 0; s < nstencil; ++s) {
-    int cc[Dim];
+KOKKOS_INLINE_FUNCTION void forStencilRanges(const CellGrid<Dim>& g, const Kokkos::View<int*, MemSpace>& offset, const int c[Dim], const F& f) {
+  const int R = g.reach, side = 2 * R + 1;
+  int rows = 1;
+  for (int d = 1; d < Dim; ++d) rows *= side;
+  const int x0 = c[0] - R < 0 ? 0 : c[0] - R, x1 = c[0] + R >= g.n[0] ? g.n[0] - 1 : c[0] + R;
+  for (int s = 0; s < rows; ++s) {
+    int lo[Dim], hi[Dim];
+    lo[0] = x0;
+    hi[0] = x1;
     bool inside = true;
     int code = s;
-    for (int d = 0; d < Dim; ++d) {
-      cc[d] = c[d] + code % 3 - 1;
-      code /= 3;
-      inside = inside && cc[d] >= 0 && cc[d] < g.n[d];
+    for (int d = 1; d < Dim; ++d) {
+      lo[d] = hi[d] = c[d] + code % side - R;
+      code /= side;
+      inside = inside && lo[d] >= 0 && lo[d] < g.n[d];
     }
-    if (!inside) continue;
-    const int k = g.cellIndex(cc);
-    for (int p = offset(k); p < offset(k + 1); ++p) f(points(p));
+    if (inside) f(offset(g.cellIndex(lo)), offset(g.cellIndex(hi) + 1));
+  }
+}
+
+/// Sorts v[begin, end) ascending: Shell sort with Ciura's gaps, in place and without recursion
+/// (a row of a few hundred entries, gathered cell by cell, is far from sorted: insertion sort
+/// alone costs its length squared).
+template <class View> KOKKOS_INLINE_FUNCTION void shellSort(const View& v, size_t begin, size_t end) {
+  constexpr int gaps[8] = {701, 301, 132, 57, 23, 10, 4, 1};
+  const size_t n = end - begin;
+  for (int g = 0; g < 8; ++g) {
+    const size_t gap = gaps[g];
+    for (size_t k = gap; k < n; ++k) {
+      const auto t = v(begin + k);
+      size_t p = k;
+      for (; p >= gap && v(begin + p - gap) > t; p -= gap) v(begin + p) = v(begin + p - gap);
+      v(begin + p) = t;
+    }
   }
 }
 }  // namespace Detail
@@ -46,6 +66,7 @@ NeighborList<typename ExecSpace::memory_space> buildNeighborList(const ExecSpace
   const auto grid = cells.grid;
   const auto coff = cells.cell_offset;
   const auto cpts = cells.cell_points;
+  const auto cx = cells.cell_x;
   const double cut2 = cutoff * cutoff;
 
   NeighborList<Mem> list;
@@ -59,13 +80,15 @@ NeighborList<typename ExecSpace::memory_space> buildNeighborList(const ExecSpace
       xi[d] = x(i, d);
       c[d] = grid.cellCoord(xi[d], d);
     }
-    Detail::forStencil<Dim, Mem>(grid, coff, cpts, c, [&](int j) {
-      double r2 = 0.0;
-      for (int d = 0; d < Dim; ++d) {
-        const double e = xi[d] - x(j, d);
-        r2 += e * e;
+    Detail::forStencilRanges<Dim, Mem>(grid, coff, c, [&](int begin, int end) {
+      for (int p = begin; p < end; ++p) {
+        double r2 = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+          const double e = xi[d] - cx(p, d);
+          r2 += e * e;
+        }
+        if (r2 < cut2) f(cpts(p));
       }
-      if (r2 < cut2) f(j);
     });
   };
   Kokkos::parallel_for(
@@ -89,15 +112,8 @@ NeighborList<typename ExecSpace::memory_space> buildNeighborList(const ExecSpace
       "Isph::NeighborList::fill", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) {
         const size_t begin = offset(i);
         size_t end = begin;
-        visit(i, [&](int j) {
-          // insertion sort as we go: rows are short (tens of entries)
-          size_t k = end++;
-          while (k > begin && index(k - 1) > j) {
-            index(k) = index(k - 1);
-            --k;
-          }
-          index(k) = j;
-        });
+        visit(i, [&](int j) { index(end++) = j; });
+        Detail::shellSort(index, begin, end);
       });
   return list;
 }

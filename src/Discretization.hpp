@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-/// \brief The corrected-SPH discretization of a distributed particle set: halo and neighbour
-/// list (rebuilt when particles have moved too far), volumes and correction tensors (refreshed
-/// every step), and the operators on top of them. With walls, the operators' rows are the fluid
+/// \brief The corrected-SPH discretization of a distributed particle set: halo and candidate
+/// (Verlet) list within the support plus skin, rebuilt when particles have moved too far, with
+/// the matrix columns of its particles; the pairs within the support selected from it at the
+/// current positions (select(), every step); volumes and correction tensors (refreshed every
+/// step), and the operators on top of them. With walls, the operators' rows are the fluid
 /// particles (owned fluid first), wall particles keep their lattice volumes, and each fluid
 /// particle gets its distance to the wall for the mirror (kernels/WallMirror.hpp).
 #include "Halo.hpp"
+#include "MatrixPattern.hpp"
 #include <kernels/BoundaryForce.hpp>
 #include <kernels/ConvectionRows.hpp>
 #include <kernels/CorrectedDivergence.hpp>
@@ -14,6 +17,7 @@
 #include <kernels/GradientCorrection.hpp>
 #include <kernels/LaplacianCorrection.hpp>
 #include <kernels/MirroredVelocityGradient.hpp>
+#include <kernels/NeighborSelect.hpp>
 #include <kernels/Volume.hpp>
 #include <kernels/WallDistance.hpp>
 #include <kernels/WallRows.hpp>
@@ -38,10 +42,13 @@ public:
     Kokkos::deep_copy(fraction_, host);
   }
 
-  /// New ghosts and neighbour list (collective); refresh() must follow.
+  /// New ghosts, candidate list ordered by matrix column, and the pairs within the support at
+  /// the current positions (collective); refresh() must follow.
   void rebuild(Particles<Dim>& P) {
-    list_ = halo_.build(P, cutoff());
-    nb_ = Neighborhood<Dim, MemSpace>(ConstPointView<Dim, MemSpace>(P.x), list_);
+    release();  // the old lists go before the new ones are built: one candidate list at a time
+    candidates_ = halo_.build(P, cutoff());
+    columns_ = matrixColumns(P, halo_.rank());
+    orderByColumn(candidates_, columns_);
     n_fluid_ = P.n_owned;
     if (walls_) {
       const auto kind = P.kind;
@@ -53,12 +60,25 @@ public:
       halo_.update(P.slip);
       halo_.update(P.normal);
     }
-    fluid_ = nb_;
-    fluid_.n_rows = n_fluid_;
+    select(P);
     if (static_cast<int>(G_.extent(0)) < P.n_owned) {
       G_ = TensorView<Dim, MemSpace>("Isph::Discretization::G", P.n_owned);
       L_ = TensorView<Dim, MemSpace>("Isph::Discretization::L", P.n_owned);
     }
+  }
+  /// Lets go of the lists (until the next rebuild).
+  void release() {
+    nb_ = fluid_ = Neighborhood<Dim, MemSpace>();
+    list_ = candidates_ = NeighborList<MemSpace>();
+    columns_ = MatrixColumns();
+  }
+  /// The candidates within the kernel support at the current positions (ghosts' included):
+  /// the pairs every operator and matrix row walks.
+  void select(const Particles<Dim>& P) {
+    list_ = selectNeighbors(ExecSpace(), ConstPointView<Dim, MemSpace>(P.x), candidates_, w_.radius(), selected_);
+    nb_ = Neighborhood<Dim, MemSpace>(ConstPointView<Dim, MemSpace>(P.x), list_);
+    fluid_ = nb_;
+    fluid_.n_rows = n_fluid_;
   }
   /// Volumes (fluid rows, then to ghosts) and correction tensors for the current positions.
   void refresh(Particles<Dim>& P) {
@@ -67,8 +87,7 @@ public:
     fluid_.x = P.x;
     computeVolumes(space, fluid_, w_, P.volume);
     halo_.update(P.volume);
-    computeGradientCorrection(space, fluid_, w_, ConstScalarView<MemSpace>(P.volume), G_);
-    computeLaplacianCorrection(space, fluid_, w_, ConstScalarView<MemSpace>(P.volume), ConstTensorView<Dim, MemSpace>(G_), L_);
+    computeCorrections(space, fluid_, w_, ConstScalarView<MemSpace>(P.volume), G_, L_);
   }
 
   double cutoff() const { return w_.radius() + skin_; }
@@ -76,7 +95,12 @@ public:
   void setSkin(double skin) { skin_ = skin; }
   const Kernel& kernel() const { return w_; }
   const Halo<Dim>& halo() const { return halo_; }
+  /// The pairs within the support (select()), ordered by matrix column within rows.
   const NeighborList<MemSpace>& neighbors() const { return list_; }
+  /// The pairs within support plus skin at the last rebuild.
+  const NeighborList<MemSpace>& candidates() const { return candidates_; }
+  /// The matrix column of every particle (owned and ghost), from the last rebuild.
+  const MatrixColumns& columns() const { return columns_; }
   /// Every owned row (fluid and wall).
   const Neighborhood<Dim, MemSpace>& neighborhood() const { return nb_; }
   bool hasWalls() const { return walls_; }
@@ -137,7 +161,9 @@ private:
   WallDistanceMethod method_ = WallDistanceMethod::Normals;
   WallMirror mirror_{0.0};
   Kokkos::View<double*, MemSpace> fraction_;
-  NeighborList<MemSpace> list_;
+  NeighborList<MemSpace> candidates_, list_;
+  SelectedList<MemSpace> selected_;
+  MatrixColumns columns_;
   Neighborhood<Dim, MemSpace> nb_, fluid_;
   TensorView<Dim, MemSpace> G_, L_;
 };

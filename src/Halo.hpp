@@ -33,6 +33,7 @@ public:
   /// Owned values to ghosts, for a field with Dim values per particle; positions get their shift.
   void update(const PointView<Dim, MemSpace>& f, bool is_position = false) const;
 
+  int rank() const { return rank_; }
   int numGhosts() const { return plan_.numRecv(); }
   int numSent() const { return plan_.numSend(); }
   /// Periodic image code (Box::shiftComponent) of each ghost.

@@ -61,11 +61,22 @@ struct System {
   Teuchos::RCP<problem_t> problem;
   Teuchos::RCP<solver_t> solver;
   Teuchos::RCP<mv_t> x, b;
-  bool new_pattern = true;
+  bool new_maps = true;  ///< a rebuild since the last solve: a new hierarchy
 
   System(const std::string& n, const Teuchos::ParameterList& p)
       : name(n), settings(systemSettings(n, p)), belos(Teuchos::rcp(new Teuchos::ParameterList(settings.belos))),
         muelu(Teuchos::rcp(new Teuchos::ParameterList(settings.muelu))) {}
+
+  /// A kept hierarchy holds the matrix it was built on (maybe this step's): the next one needs
+  /// its own storage.
+  bool holdsMatrix() const { return settings.reuse == PreconditionerReuse::Keep; }
+
+  /// A on a new graph with its values in `values`.
+  void setMatrix(const Teuchos::RCP<const graph_t>& graph, const matrix_t::local_matrix_device_type::values_type& values) {
+    A = Teuchos::rcp(new matrix_t(graph, values));
+    A->fillComplete();
+    problem = Teuchos::null;
+  }
 
   /// A Trilinos exception (a breakdown in MueLu's setup or Belos) is a failed solve, reported
   /// with its message, not a crash.
@@ -95,15 +106,17 @@ struct System {
     copyIn(rhs, *b);
     copyIn(guess, *x);
     double t = MPI_Wtime();
-    if (M.is_null() || new_pattern || settings.reuse == PreconditionerReuse::Rebuild) {
+    // a new hierarchy after a rebuild (new maps); between rebuilds each step has a new pattern
+    // (the pairs within the support): keep the hierarchy, refresh it on the new A, or rebuild it
+    if (M.is_null() || new_maps || settings.reuse == PreconditionerReuse::Rebuild) {
       Teuchos::ParameterList ml(*muelu);
       ml.sublist("user data").set("Coordinates", coordinates);
       M = MueLu::CreateTpetraPreconditioner(Teuchos::rcp_implicit_cast<op_t>(A), ml);
       problem = Teuchos::null;
-    } else if (settings.reuse == PreconditionerReuse::Refresh) {
+    } else if (settings.reuse == PreconditionerReuse::Refresh) {  // the values change every step, the pattern too if particles move
       MueLu::ReuseTpetraPreconditioner(A, *M);
     }
-    new_pattern = false;
+    new_maps = false;
     Kokkos::fence();
     s.setup_seconds = MPI_Wtime() - t;
     t = MPI_Wtime();
@@ -149,6 +162,13 @@ SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterL
     s.type = choose("solver." + name + ".preconditioner.type", p.sublist("preconditioner").get<std::string>("type"), preconditionerTypes());
   s.belos = p.sublist("Belos");
   s.muelu = p.sublist("MueLu");
+  if (s.reuse == PreconditionerReuse::Refresh) {  // the fine pattern changes every step: nothing symbolic of it may be kept
+    const std::string t = s.muelu.get<std::string>("reuse: type", "RAP");
+    if (t != "RAP" && t != "tP")
+      throw std::invalid_argument("solver." + name + ".MueLu.reuse: type is '" + t +
+                                  "': with preconditioner.reuse refresh it must be RAP (coarse levels kept, fine smoother on the new matrix) or tP "
+                                  "(aggregates kept), since the pattern changes every step");
+  }
   if (s.type == PreconditionerType::Chebyshev) {  // MueLu's one level is its "coarse" solver: a Chebyshev smoother
     s.muelu.set("max levels", 1);
     s.muelu.set("coarse: type", std::string("CHEBYSHEV"));
@@ -164,47 +184,75 @@ struct LinearSystems::Impl {
   Teuchos::RCP<const graph_t> graph;
   Teuchos::RCP<mv_t> coordinates;
   MatrixPattern pattern;
+  /// Both matrices' values when the systems are used in turn (see the constructor); not under
+  /// reuse: keep, where each matrix gets storage of its own.
+  matrix_t::local_matrix_device_type::values_type shared_values;
   System helmholtz, poisson;
-  bool with_helmholtz;
-  Impl(MPI_Comm c, const Teuchos::ParameterList& h, const Teuchos::ParameterList& p, bool with_h)
-      : comm(c), tcomm(Teuchos::rcp(new Teuchos::MpiComm<int>(c))), helmholtz("helmholtz", h), poisson("poisson", p), with_helmholtz(with_h) {}
+  bool with_helmholtz, in_turn;
+  Impl(MPI_Comm c, const Teuchos::ParameterList& h, const Teuchos::ParameterList& p, bool with_h, bool turn)
+      : comm(c), tcomm(Teuchos::rcp(new Teuchos::MpiComm<int>(c))), helmholtz("helmholtz", h), poisson("poisson", p), with_helmholtz(with_h), in_turn(turn) {}
 };
 
-LinearSystems::LinearSystems(MPI_Comm comm, const Teuchos::ParameterList& helmholtz, const Teuchos::ParameterList& poisson, bool with_helmholtz)
-    : impl_(std::make_unique<Impl>(comm, helmholtz, poisson, with_helmholtz)) {}
+LinearSystems::LinearSystems(MPI_Comm comm, const Teuchos::ParameterList& helmholtz, const Teuchos::ParameterList& poisson, bool with_helmholtz, bool in_turn)
+    : impl_(std::make_unique<Impl>(comm, helmholtz, poisson, with_helmholtz, in_turn)) {}
 LinearSystems::~LinearSystems() = default;
 
-void LinearSystems::setPattern(const MatrixPattern& pattern, const ColumnsView& coordinates, const NullSpaceTreatment& null_space) {
+void LinearSystems::release() {
   Impl& I = *impl_;
-  I.pattern = pattern;
+  for (System* s : {&I.helmholtz, &I.poisson}) {
+    s->new_maps = true;
+    s->b = s->x = Teuchos::null;
+    s->solver = Teuchos::null;
+    s->problem = Teuchos::null;
+    s->M = Teuchos::null;
+    s->A = Teuchos::null;
+  }
+  I.graph = Teuchos::null;
+  I.shared_values = decltype(I.shared_values)();
+  I.pattern = MatrixPattern();
+}
+
+void LinearSystems::setColumns(const MatrixColumns& columns, const ColumnsView& coordinates, const NullSpaceTreatment& null_space) {
+  release();
+  Impl& I = *impl_;
   null_space_ = null_space;
   const auto INV = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
-  const int n = pattern.n_rows;
-  Kokkos::View<const GO*, map_t::device_type> owned(pattern.column_gids.data(), n);
-  Kokkos::View<const GO*, map_t::device_type> cols(pattern.column_gids.data(), n + pattern.n_remote);
+  const int n = columns.n_rows;
+  Kokkos::View<const GO*, map_t::device_type> owned(columns.column_gids.data(), n);
+  Kokkos::View<const GO*, map_t::device_type> cols(columns.column_gids.data(), n + columns.n_remote);
   I.row_map = Teuchos::rcp(new map_t(INV, owned, 0, I.tcomm));
   I.col_map = Teuchos::rcp(new map_t(INV, cols, 0, I.tcomm));
   // the halo knows every ghost's owner: the Import needs no directory lookup
-  auto owners = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pattern.remote_owner);
-  Teuchos::Array<int> remote_pids(owners.data(), owners.data() + pattern.n_remote);
+  auto owners = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), columns.remote_owner);
+  Teuchos::Array<int> remote_pids(owners.data(), owners.data() + columns.n_remote);
   I.importer = Teuchos::rcp(new import_t(I.row_map, I.col_map, remote_pids));
-  graph_t::local_graph_device_type local(pattern.entries, pattern.row_map);
-  I.graph = Teuchos::rcp(new graph_t(local, I.row_map, I.col_map, I.row_map, I.row_map, I.importer, Teuchos::null));
-  for (System* s : {&I.helmholtz, &I.poisson}) {
-    if (s == &I.helmholtz && !I.with_helmholtz) continue;  // explicit viscous term: no Helmholtz matrix
-    matrix_t::local_matrix_device_type::values_type values("Isph::LinearSystems::values", pattern.entries.extent(0));
-    s->A = Teuchos::rcp(new matrix_t(I.graph, values));
-    s->A->fillComplete();
-    s->new_pattern = true;
-    s->problem = Teuchos::null;
-    s->b = Teuchos::null;
-  }
   I.coordinates = Teuchos::rcp(new mv_t(I.row_map, coordinates.extent(1), false));
   copyIn(coordinates, *I.coordinates);
 }
 
+void LinearSystems::setPattern(const MatrixPattern& pattern) {
+  Impl& I = *impl_;
+  I.pattern = pattern;
+  graph_t::local_graph_device_type local(pattern.entries, pattern.row_map);
+  I.graph = Teuchos::rcp(new graph_t(local, I.row_map, I.col_map, I.row_map, I.row_map, I.importer, Teuchos::null));
+  using values_t = matrix_t::local_matrix_device_type::values_type;
+  const size_t nnz = pattern.entries.extent(0);
+  const bool shared = I.in_turn && !holdsPattern();
+  if (shared && I.shared_values.extent(0) < nnz)
+    I.shared_values = values_t(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::LinearSystems::values"), nnz + nnz / 16);
+  for (System* s : {&I.helmholtz, &I.poisson}) {
+    if (s == &I.helmholtz && !I.with_helmholtz) continue;  // explicit viscous term: no Helmholtz matrix
+    s->setMatrix(I.graph, shared ? values_t(Kokkos::subview(I.shared_values, Kokkos::make_pair(size_t(0), nnz)))
+                                 : values_t(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::LinearSystems::values"), nnz));
+  }
+}
+
+bool LinearSystems::holdsPattern() const {
+  return impl_->helmholtz.holdsMatrix() || impl_->poisson.holdsMatrix();
+}
+
 namespace {
-/// values(slot k) = scale * rows(k); then the diagonal gets + shift + relative_shift |diagonal|;
+/// values(k) = scale * rows(k); then the diagonal gets + shift + relative_shift |diagonal|;
 /// the pinned row becomes identity.
 void fillValues(matrix_t& A, const MatrixPattern& p, const Kokkos::View<const double*, MemSpace>& rows, double scale, double shift, double relative_shift,
                 int pin) {
@@ -212,12 +260,11 @@ void fillValues(matrix_t& A, const MatrixPattern& p, const Kokkos::View<const do
   {
     auto local = A.getLocalMatrixDevice();
     const auto values = local.values;
-    const auto slot = p.slot;
     const auto diag = p.diag;
     const auto row_map = p.row_map;
     Kokkos::parallel_for(
         "Isph::LinearSystems::fill", Kokkos::RangePolicy<ExecSpace>(0, p.n_rows), KOKKOS_LAMBDA(int i) {
-          for (size_t k = row_map(i); k < row_map(i + 1); ++k) values(slot(k)) = i == pin ? 0.0 : scale * rows(k);
+          for (size_t k = row_map(i); k < row_map(i + 1); ++k) values(k) = i == pin ? 0.0 : scale * rows(k);
           const double a = values(diag(i));
           values(diag(i)) += i == pin ? 1.0 : shift + relative_shift * (a < 0 ? -a : a);
         });

@@ -90,16 +90,30 @@ class LinearSystems {
 public:
   /// `helmholtz` and `poisson` hold, each: solver (GMRES|CG), Belos and MueLu sublists (passed
   /// to the libraries as given) and preconditioner.reuse (refresh|keep|rebuild). Without
-  /// `with_helmholtz` (an explicit viscous term) no Helmholtz matrix is built.
-  LinearSystems(MPI_Comm comm, const Teuchos::ParameterList& helmholtz, const Teuchos::ParameterList& poisson, bool with_helmholtz = true);
+  /// `with_helmholtz` (an explicit viscous term) no Helmholtz matrix is built. `in_turn`: the
+  /// systems are used one at a time, each filled, applied and solved before the other is filled
+  /// (the projection step), so both matrices keep their values in one array (8 bytes per pair
+  /// less); each preconditioner is refreshed on its own matrix before it is applied.
+  LinearSystems(MPI_Comm comm, const Teuchos::ParameterList& helmholtz, const Teuchos::ParameterList& poisson, bool with_helmholtz = true,
+                bool in_turn = false);
   ~LinearSystems();
   LinearSystems(const LinearSystems&) = delete;
   LinearSystems& operator=(const LinearSystems&) = delete;
 
-  /// A new pattern (after a neighbour rebuild): maps, Import (from the known ghost owners, no
-  /// directory lookup), graph and matrices; the next solves build fresh preconditioners.
-  /// `null_space`: how a singular (fully periodic) Poisson system is made solvable.
-  void setPattern(const MatrixPattern& pattern, const ColumnsView& coordinates, const NullSpaceTreatment& null_space);
+  /// Lets go of the matrices and preconditioners (before a neighbour rebuild, so that the old
+  /// and the new ones never coexist); setColumns() and setPattern() must follow.
+  void release();
+  /// New columns (after a neighbour rebuild): maps and Import (from the known ghost owners, no
+  /// directory lookup); the next solves build fresh preconditioners. `null_space`: how a
+  /// singular (fully periodic) Poisson system is made solvable.
+  void setColumns(const MatrixColumns& columns, const ColumnsView& coordinates, const NullSpaceTreatment& null_space);
+  /// A new pattern on the current columns (every step: the pairs within the support): graph and
+  /// matrices, their values' storage reused; the preconditioners are kept, refreshed or rebuilt
+  /// at the next solves as preconditioner.reuse says.
+  void setPattern(const MatrixPattern& pattern);
+  /// A preconditioner still holds a matrix on the current pattern (reuse: keep): the next
+  /// pattern needs storage of its own.
+  bool holdsPattern() const;
 
   /// A_H = I - c L, L given as corrected-Laplacian rows on the neighbour list's entries.
   void fillHelmholtz(const Kokkos::View<const double*, MemSpace>& laplacian_rows, double c);

@@ -1,24 +1,33 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-/// \brief The sparsity pattern of the implicit matrices, from the owned rows' neighbour list:
-/// column indices in Aztec order (owned particles, then remote ghosts by owner and global id;
-/// a periodic image of an owned particle is that particle's column), rows sorted by column, and
-/// for each neighbour-list entry the slot its coefficient goes to. Kokkos only: the Tpetra side
+/// \brief The sparsity pattern of the implicit matrices, in two parts with two lifetimes.
+/// Columns (at a neighbour rebuild, with the ghosts): one column per distinct particle, in Aztec
+/// order (owned particles, then remote ghosts by owner and global id; a periodic image of an
+/// owned particle is that particle's column), which fixes the Tpetra maps and Import until the
+/// next rebuild. Rows (every step, from the pairs within the kernel support): the neighbour
+/// list's entries mapped to their columns. The candidate list is ordered by column once per
+/// rebuild (orderByColumn), so every selected list is too: entry k of the neighbour list is
+/// entry k of the matrix, with no permutation to store or apply. Kokkos only: the Tpetra side
 /// (LinearSystems) wraps these Views without copying them.
 #include "Particles.hpp"
 #include <kernels/NeighborList.hpp>
 
 namespace Isph {
 
-struct MatrixPattern {
+struct MatrixColumns {
   int n_rows = 0;                             ///< owned particles
-  Kokkos::View<size_t*, MemSpace> row_map;    ///< n_rows + 1
-  Kokkos::View<int*, MemSpace> entries;       ///< column indices, sorted within rows
-  Kokkos::View<size_t*, MemSpace> slot;       ///< neighbour-list entry k -> position in entries
-  Kokkos::View<size_t*, MemSpace> diag;       ///< position of each row's diagonal
+  int n_remote = 0;                           ///< columns of other ranks' particles
+  Kokkos::View<int*, MemSpace> col;           ///< column of every particle (owned and ghost)
   Kokkos::View<GO*, MemSpace> column_gids;    ///< owned gids, then remote gids (Aztec order)
   Kokkos::View<int*, MemSpace> remote_owner;  ///< owner rank of each remote column
-  int n_remote = 0;
+};
+
+struct MatrixPattern {
+  int n_rows = 0;
+  Kokkos::View<size_t*, MemSpace> row_map;  ///< n_rows + 1 (the neighbour list's offsets)
+  Kokkos::View<int*, MemSpace> entries;     ///< column indices, sorted within rows (a view of the first nnz of a buffer)
+  Kokkos::View<size_t*, MemSpace> diag;     ///< position of each row's diagonal
+  Kokkos::View<int*, MemSpace> buffer;      ///< storage of entries, with room to grow
 };
 
 namespace Detail {
@@ -37,16 +46,16 @@ KOKKOS_INLINE_FUNCTION int findSorted(const Kokkos::View<GO*, MemSpace>& v, int 
 }
 }  // namespace Detail
 
-template <int Dim> MatrixPattern makeMatrixPattern(const Particles<Dim>& P, const NeighborList<MemSpace>& list, int my_rank) {
+/// A column for every particle: owned ones are their own; ghosts by (owner, gid).
+template <int Dim> MatrixColumns matrixColumns(const Particles<Dim>& P, int my_rank) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   const int n = P.n_owned, g = P.n_ghost;
   const auto gid = P.gid;
   const auto owner = P.owner;
-  MatrixPattern mp;
-  mp.n_rows = n;
-
-  // 1. a column for every particle: owned ones are their own; ghosts by (owner, gid)
-  Kokkos::View<int*, MemSpace> col(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::col"), n + g);
+  MatrixColumns mc;
+  mc.n_rows = n;
+  mc.col = Kokkos::View<int*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::col"), n + g);
+  const auto col = mc.col;
   Kokkos::View<int*, MemSpace> first(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::first"), g);
   Kokkos::parallel_for(
       "Isph::MatrixPattern::owned", Policy(0, n), KOKKOS_LAMBDA(int i) { col(i) = i; });
@@ -63,11 +72,11 @@ template <int Dim> MatrixPattern makeMatrixPattern(const Particles<Dim>& P, cons
         if (final) first(k) = sum;  // inclusive count of remote columns up to k
       },
       n_remote);
-  mp.n_remote = n_remote;
-  mp.column_gids = Kokkos::View<GO*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::columnGids"), n + n_remote);
-  mp.remote_owner = Kokkos::View<int*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::remoteOwner"), n_remote);
-  const auto cg = mp.column_gids;
-  const auto ro = mp.remote_owner;
+  mc.n_remote = n_remote;
+  mc.column_gids = Kokkos::View<GO*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::columnGids"), n + n_remote);
+  mc.remote_owner = Kokkos::View<int*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::remoteOwner"), n_remote);
+  const auto cg = mc.column_gids;
+  const auto ro = mc.remote_owner;
   Kokkos::parallel_for(
       "Isph::MatrixPattern::ownedGids", Policy(0, n), KOKKOS_LAMBDA(int i) { cg(i) = gid(i); });
   Kokkos::parallel_for(
@@ -85,43 +94,64 @@ template <int Dim> MatrixPattern makeMatrixPattern(const Particles<Dim>& P, cons
           }
         }
       });
+  Kokkos::fence();
+  return mc;
+}
 
-  // 2. rows in column order; slot maps each neighbour entry to its sorted position
-  const size_t nnz = list.numPairs();
-  mp.row_map = Kokkos::View<size_t*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::rowMap"), n + 1);
-  mp.entries = Kokkos::View<int*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::entries"), nnz);
-  mp.slot = Kokkos::View<size_t*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::slot"), nnz);
-  mp.diag = Kokkos::View<size_t*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::diag"), n);
-  Kokkos::View<size_t*, MemSpace> from(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::from"), nnz);
+/// Sorts each row of `list` by column (insertion sort: rows are sorted by index already, and
+/// only periodic images of owned particles are out of column order).
+inline void orderByColumn(const NeighborList<MemSpace>& list, const MatrixColumns& columns) {
   const auto offset = list.offset;
   const auto index = list.index;
-  const auto row_map = mp.row_map;
-  const auto entries = mp.entries;
-  const auto slot = mp.slot;
-  const auto diag = mp.diag;
+  const auto col = columns.col;
   Kokkos::parallel_for(
-      "Isph::MatrixPattern::rowMap", Policy(0, n + 1), KOKKOS_LAMBDA(int i) { row_map(i) = offset(i); });
-  Kokkos::parallel_for(
-      "Isph::MatrixPattern::sortRows", Policy(0, n), KOKKOS_LAMBDA(int i) {
+      "Isph::MatrixPattern::orderByColumn", Kokkos::RangePolicy<ExecSpace>(0, list.n_rows), KOKKOS_LAMBDA(int i) {
         const size_t b = offset(i), e = offset(i + 1);
-        for (size_t k = b; k < e; ++k) {  // insertion sort: rows are nearly sorted already
-          const int c = col(index(k));
+        for (size_t k = b + 1; k < e; ++k) {
+          const int j = index(k), c = col(j);
           size_t p = k;
-          while (p > b && entries(p - 1) > c) {
-            entries(p) = entries(p - 1);
-            from(p) = from(p - 1);
+          while (p > b && col(index(p - 1)) > c) {
+            index(p) = index(p - 1);
             --p;
           }
-          entries(p) = c;
-          from(p) = k;
-        }
-        for (size_t p = b; p < e; ++p) {
-          slot(from(p)) = p;
-          if (entries(p) == i) diag(i) = p;
+          index(p) = j;
         }
       });
   Kokkos::fence();
-  return mp;
+}
+
+/// The rows of the matrices for a (column-ordered) neighbour list: entry k is the list's entry k.
+/// Writes into `mp`'s buffers, grown (by a sixteenth) only when the list outgrows them, or new
+/// ones if `fresh` (a preconditioner still holds a matrix on the old pattern).
+inline void fillMatrixPattern(const MatrixColumns& columns, const NeighborList<MemSpace>& list, MatrixPattern& mp, bool fresh = false) {
+  const int n = list.n_rows;
+  const size_t nnz = list.numPairs();
+  mp.n_rows = n;
+  if (fresh) {  // a copy of the offsets, which the next selection overwrites
+    mp.row_map = Kokkos::View<size_t*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::rowMap"), n + 1);
+    const auto from = list.offset, to = mp.row_map;
+    Kokkos::parallel_for(
+        "Isph::MatrixPattern::rowMap", Kokkos::RangePolicy<ExecSpace>(0, n + 1), KOKKOS_LAMBDA(int i) { to(i) = from(i); });
+  } else {
+    mp.row_map = list.offset;
+  }
+  if (fresh || static_cast<int>(mp.diag.extent(0)) != n) mp.diag = Kokkos::View<size_t*, MemSpace>("Isph::MatrixPattern::diag", n);
+  if (fresh || mp.buffer.extent(0) < nnz)
+    mp.buffer = Kokkos::View<int*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::MatrixPattern::entries"), nnz + nnz / 16);
+  mp.entries = Kokkos::subview(mp.buffer, Kokkos::make_pair(size_t(0), nnz));
+  const auto offset = list.offset;
+  const auto index = list.index;
+  const auto col = columns.col;
+  const auto entries = mp.entries;
+  const auto diag = mp.diag;
+  Kokkos::parallel_for(
+      "Isph::MatrixPattern::rows", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+        for (size_t k = offset(i); k < offset(i + 1); ++k) {
+          entries(k) = col(index(k));
+          if (entries(k) == i) diag(i) = k;
+        }
+      });
+  Kokkos::fence();
 }
 
 }  // namespace Isph

@@ -15,15 +15,28 @@ struct MemoryHighWater {
   double sum_bytes = 0.0;       ///< summed over ranks
 };
 
-/// Collective.
-inline MemoryHighWater memoryHighWater(MPI_Comm comm) {
+/// This process's peak resident memory so far, bytes.
+inline double peakResidentBytes() {
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
-  const double rss = static_cast<double>(ru.ru_maxrss) * 1024.0;
+  return static_cast<double>(ru.ru_maxrss) * 1024.0;
+}
+
+/// Collective.
+inline MemoryHighWater memoryHighWater(MPI_Comm comm) {
+  const double rss = peakResidentBytes();
   MemoryHighWater m;
   MPI_Allreduce(&rss, &m.max_rank_bytes, 1, MPI_DOUBLE, MPI_MAX, comm);
   MPI_Allreduce(&rss, &m.sum_bytes, 1, MPI_DOUBLE, MPI_SUM, comm);
   return m;
+}
+
+/// The largest rank's growth of peak resident memory over `baseline` (its peak before anything
+/// particle-sized existed) per owned particle: what one more particle costs. Collective.
+inline double marginalBytesPerParticle(MPI_Comm comm, double baseline, long long owned) {
+  double b = (peakResidentBytes() - baseline) / static_cast<double>(owned > 0 ? owned : 1);
+  MPI_Allreduce(MPI_IN_PLACE, &b, 1, MPI_DOUBLE, MPI_MAX, comm);
+  return b;
 }
 
 /// MemAvailable of this node (/proc/meminfo) shared by the ranks on it; 0 if unknown. Collective.
@@ -45,12 +58,14 @@ inline double availableBytesPerRank(MPI_Comm comm) {
 }
 
 /// The peak resident memory of a rank holding `particles` (lattice sites, an upper bound) with
-/// `pairs` neighbour pairs each, from a model fitted to measured peaks (2D and 3D, 16k to 262k
-/// particles per rank, Debian's Trilinos 13.2): about 80 MB of libraries and runtime, 2.2 kB per
-/// particle (fields, work arrays, halo buffers) and 36 B per pair (neighbour list, Laplacian rows,
-/// matrix pattern and two matrices, the multigrid hierarchies' share).
-inline double estimatedPeakBytes(double particles, double pairs) {
-  return 80e6 + particles * (2200.0 + 36.0 * pairs);
+/// `candidates` pairs each within support plus skin and `pairs` within the support, from a model
+/// fitted to measured peaks (2D Taylor-Green 65k, 3D ABC 64k at skin 0.5 and 1.5 spacings,
+/// Debian's Trilinos 13.2): about 80 MB of libraries and runtime, 1.25 kB per particle (fields,
+/// work arrays, halo buffers, Krylov bases), 6.7 B per candidate (the Verlet list and its build)
+/// and 21 B per pair (the selected list, matrix pattern, Laplacian rows, the matrices' values,
+/// the multigrid hierarchy's share).
+inline double estimatedPeakBytes(double particles, double candidates, double pairs) {
+  return 80e6 + particles * (1250.0 + 6.7 * candidates + 21.0 * pairs);
 }
 
 }  // namespace Isph

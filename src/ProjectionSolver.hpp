@@ -52,7 +52,7 @@ public:
   ProjectionSolver(MPI_Comm comm, const Box<Dim>& box, const Kernel& w, const ProjectionSettings& s, const Teuchos::ParameterList& helmholtz,
                    const Teuchos::ParameterList& poisson, Particles<Dim> particles, PhaseTimer& timer, const RestartPoint& restart = {})
       : comm_(comm), box_(box), s_(s), mode_(modeOf(s, particles)), P_(std::move(particles)), disc_(comm, box, w, s.skin),
-        sys_(comm, helmholtz, poisson, mode_.implicitViscous()), partitioner_(comm), timer_(timer), time_(restart.time), steps_(restart.step) {
+        sys_(comm, helmholtz, poisson, mode_.implicitViscous(), true), partitioner_(comm), timer_(timer), time_(restart.time), steps_(restart.step) {
     MPI_Comm_rank(comm, &rank_);
     MPI_Comm_size(comm, &ranks_);
     if (const std::string why = unsupported(mode_); !why.empty()) throw std::invalid_argument(why);
@@ -81,9 +81,15 @@ public:
       auto t = timer_.time("halo");
       disc_.halo().update(P_.x, true);
     }
+    // 1b. the pairs within the support at the midpoint, from the candidates: the pattern of
+    //     every operator and both matrices (fixed particles: once)
+    const bool geometry_moved = mode_.lagrangian() || !geometry_current_;
+    if (geometry_moved) {
+      auto t = timer_.time("neighbors");
+      selectPairs();
+    }
     // 2. volumes, correction tensors and the Laplacian's rows at the current positions; fixed
     //    particles (Eulerian form) keep those of their first step and only restore the rows
-    const bool geometry_moved = mode_.lagrangian() || !geometry_current_;
     {
       auto t = timer_.time("correction");
       correction(geometry_moved);
@@ -227,10 +233,11 @@ private:
         return;
       }
     disc_.setSkin(skin_);
+    sys_.release();  // the old matrices and hierarchies go first: the peak holds one set
+    pattern_ = MatrixPattern();
     disc_.rebuild(P_);
     const int n = P_.n_owned;
-    const auto pattern = makeMatrixPattern(P_, disc_.neighbors(), rank_);
-    w_.allocate(n, P_.capacity(), disc_.neighbors().numPairs(), mode_);
+    w_.allocate(n, P_.capacity(), mode_);
     copyRowsTwice<Dim>(ExecSpace(), n, P_.x, w_.coords, w_.x_ref);
     NullSpaceTreatment ns;
     if (s_.singular_poisson) {
@@ -238,10 +245,18 @@ private:
       ns.shift = s_.null_space_shift;
       ns.pin_row = localIndexOf(ExecSpace(), n, P_.gid, GO(0));
     }
-    sys_.setPattern(pattern, w_.coords, ns);
-    fail("neighbors", neighborCheck(comm_, disc_.neighbors(), n, box_, disc_.cutoff(), s_.neighbor_factor));
+    sys_.setColumns(disc_.columns(), w_.coords, ns);
+    fail("neighbors", neighborCheck(comm_, disc_.candidates(), n, box_, disc_.cutoff(), s_.neighbor_factor));
     max_displacement_ = 0.0;
     geometry_current_ = false;
+  }
+
+  /// The pairs within the support at the current positions, and the matrices' pattern on them.
+  void selectPairs() {
+    disc_.select(P_);
+    fillMatrixPattern(disc_.columns(), disc_.neighbors(), pattern_, sys_.holdsPattern());
+    sys_.setPattern(pattern_);
+    w_.reservePairs(disc_.neighbors().numPairs(), mode_);
   }
 
   /// Volumes, corrections and the Laplacian's rows at the current positions; fixed particles
@@ -389,6 +404,7 @@ private:
   Partitioner<Dim> partitioner_;
   PhaseTimer& timer_;
   StepWork<Dim> w_;
+  MatrixPattern pattern_;
   double time_ = 0.0, max_displacement_ = 0.0, divergence_ = 0.0, max_speed_ = 0.0, skin_ = 0.0;
   int steps_ = 0, last_poisson_iterations_ = 0;
   bool force_rebuild_ = true, step_started_ = false, step_completed_ = false;

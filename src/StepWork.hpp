@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-/// \brief The projection step's work arrays, sized at a neighbour rebuild (never inside a step):
+/// \brief The projection step's work arrays, sized at a neighbour rebuild (the pair rows: when the pairs outgrow them):
 /// what the step started from, the solvers' columns, gradients, and the matrix rows. Arrays a
 /// mode does not use are not allocated (walls' known part, the pressure's own rows).
 #include "LinearSystems.hpp"
@@ -18,7 +18,7 @@ template <int Dim> struct StepWork {
   ScalarView<MemSpace> dp, comp;                              ///< with ghosts
   ScalarView<MemSpace> rows, poisson_rows;                    ///< one entry per neighbour pair
 
-  void allocate(int n, int capacity, size_t pairs, const StepMode& mode) {
+  void allocate(int n, int capacity, const StepMode& mode) {
     if (static_cast<int>(un.extent(0)) != n) {
       un = ColumnsView("Isph::Projection::un", n, Dim);
       rhs = ColumnsView("Isph::Projection::rhs", n, Dim);
@@ -44,8 +44,13 @@ template <int Dim> struct StepWork {
       dp = ScalarView<MemSpace>("Isph::Projection::dp", capacity);
       comp = ScalarView<MemSpace>("Isph::Projection::component", capacity);
     }
-    if (rows.extent(0) != pairs) rows = ScalarView<MemSpace>("Isph::Projection::laplacianRows", pairs);
-    if (mode.separatePoissonRows() && poisson_rows.extent(0) != pairs) poisson_rows = ScalarView<MemSpace>("Isph::Projection::poissonRows", pairs);
+  }
+  /// Room for the rows of `pairs` neighbour pairs, with a sixteenth to spare (the pairs within the
+  /// support change from step to step: this allocates only when they outgrow it).
+  void reservePairs(size_t pairs, const StepMode& mode) {
+    const size_t room = pairs + pairs / 16;
+    if (rows.extent(0) < pairs) rows = ScalarView<MemSpace>("Isph::Projection::laplacianRows", room);
+    if (mode.separatePoissonRows() && poisson_rows.extent(0) < pairs) poisson_rows = ScalarView<MemSpace>("Isph::Projection::poissonRows", room);
   }
 };
 

@@ -2,6 +2,11 @@
 # per rank, so the global problem grows with the rank count. Warm-up steps, then timed steps;
 # the figure of merit is particle-steps per second over the timed steps (README, "Benchmark").
 # Run: mpirun -np N isph drivers/scenes/bench_3d.yaml [--set benchmark.quick=true]
+#
+# Tuned for the step's cost (measured in README "Performance"): a skin of 1.5 spacings keeps the
+# candidate list for three steps at CFL 0.25; the pressure solve stops at a relative residual of
+# 1e-8 (the velocity error is the same to four digits as at 1e-10) and smooths with Chebyshev
+# (more iterations than Gauss-Seidel, each a third of the cost).
 isph:
   scene: bench_3d
   fluid:
@@ -9,7 +14,13 @@ isph:
   time:
     cfl: 0.25
   neighbors:
-    skin: 0.5
+    skin: 1.5
+  solver:
+    poisson:
+      Belos:
+        "Convergence Tolerance": 1.0e-8
+      MueLu:
+        "smoother: type": CHEBYSHEV
   benchmark:
     particles_per_rank: 30000
     warmup_steps: 3

@@ -17,7 +17,7 @@ CASES = {
 }
 COMMON = ["checkpoint.every=4", "output.every=2"]
 # wall times and the process's measured peak memory are measurements of the process, not of the run's state
-WALL_TIMES = {"time", "fom", "build", "preconditioner_setup_s", "solve_s", "restart", "peak_bytes_max_rank"}
+WALL_TIMES = {"time", "fom", "build", "preconditioner_setup_s", "solve_s", "restart", "peak_bytes_max_rank", "baseline_bytes_max_rank", "bytes_per_particle_marginal"}
 
 
 def cmd(scene, out, np_, extra=()):

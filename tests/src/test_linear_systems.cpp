@@ -30,7 +30,7 @@ Teuchos::ParameterList systemParams(const std::string& solver) {
   p.sublist("Belos").set("Explicit Residual Scaling", std::string("Norm of RHS"));
   p.sublist("MueLu").set("verbosity", std::string("none"));
   p.sublist("MueLu").set("coarse: type", std::string("KLU2"));
-  p.sublist("MueLu").set("reuse: type", std::string("RP"));
+  p.sublist("MueLu").set("reuse: type", std::string("RAP"));
   return p;
 }
 
@@ -50,7 +50,8 @@ Solution solveOn(MPI_Comm comm) {
   disc.refresh(P);
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  const auto pattern = makeMatrixPattern(P, disc.neighbors(), rank);
+  MatrixPattern pattern;
+  fillMatrixPattern(disc.columns(), disc.neighbors(), pattern);
   const int n = P.n_owned;
   ColumnsView coords("Isph::Test::coords", n, 2);
   const auto x = P.x;
@@ -70,7 +71,8 @@ Solution solveOn(MPI_Comm comm) {
   NullSpaceTreatment ns;
   ns.kind = NullSpaceTreatment::Kind::Pin;
   ns.pin_row = pin;
-  sys.setPattern(pattern, coords, ns);
+  sys.setColumns(disc.columns(), coords, ns);
+  sys.setPattern(pattern);
   ScalarView<MemSpace> rows("Isph::Test::rows", disc.neighbors().numPairs());
   disc.laplacianRows(P, rows);
   sys.fillPoisson(rows);

@@ -61,11 +61,12 @@ constexpr std::uint64_t scalar_copy_bytes = 1024;  // unlabelled copies this sma
 Teuchos::ParameterList systemParams() {
   Teuchos::ParameterList p;
   p.set("solver", std::string("GMRES"));
-  p.sublist("preconditioner").set("reuse", std::string("keep"));
+  p.sublist("preconditioner").set("reuse", std::string("refresh"));  // the default: the fine smoother on each step's matrix
   p.sublist("Belos").set("Convergence Tolerance", 1e-10);
   p.sublist("Belos").set("Num Blocks", 50);
   p.sublist("MueLu").set("verbosity", std::string("none"));
   p.sublist("MueLu").set("coarse: type", std::string("KLU2"));
+  p.sublist("MueLu").set("coarse: max size", 100);  // a coarse level well below the fine one, as the decks' 500 at scale
   return p;
 }
 
@@ -86,8 +87,13 @@ template <class Solver> void checkTwoSteps(Solver& solver) {
   KT::set_allocate_data_callback(nullptr);
   ASSERT_EQ(solver.rebuilds(), 1) << "the recorded steps must not rebuild";
   ASSERT_FALSE(solver.failed()) << solver.failure();
+  // Tpetra 13.2 builds a graph from a local graph with a host mirror of its row offsets: one
+  // copy of n + 1 offsets per step, since the pattern (the pairs within the support) is new
+  // every step. Nothing pair-sized may be copied.
+  const std::uint64_t offsets_bytes = sizeof(size_t) * (solver.particles().n_owned + 1);
   for (const auto& [what, size] : events.deep_copies) {
     bool ok = what.find("Isph::") == std::string::npos && (what == " <- " ? size <= scalar_copy_bytes : false);
+    ok = ok || (what == "dst <- Isph::NeighborSelect::offset" && size <= offsets_bytes);
     for (const auto& a : allowed_copies) ok = ok || what == a.first;
     for (const auto& c : coarse_level_labels)
       if (what.rfind(c, 0) == 0 && size > coarse_level_bytes) ok = false;
@@ -97,6 +103,7 @@ template <class Solver> void checkTwoSteps(Solver& solver) {
     bool ok = false;
     for (const auto& a : allowed_allocations) ok = ok || label.rfind(a.first, 0) == 0;
     if (label == "lgMap" && size > coarse_level_bytes) ok = false;
+    ok = ok || (label == "dst" && size <= offsets_bytes);  // the row offsets' host mirror (above)
     if (!ok) ADD_FAILURE() << "allocation in a time step: '" << label << "' " << size << " bytes";
   }
 }
