@@ -352,6 +352,7 @@ private:
   void shift() {
     const int nf = disc_.numFluid();
     disc_.halo().update(P_.x, true);
+    disc_.select(P_);  // the pairs within the support where the particles are now, not at the midpoint
     shiftParticles(ExecSpace(), disc_.neighborhood(), s_.shifting * s_.speed * s_.dt, w_.shift);
     disc_.halo().update(P_.p);
     disc_.gradient(P_, P_.p, w_.grad);
