@@ -16,7 +16,8 @@ void bandwidthModel(YamlNode& b, const RunSummary& s, const BenchmarkFigures& f,
   const double dim = 3.0;
   const double pair_pass = f.pairs * (4.0 + 8.0 + 8.0 * dim) + n * 8.0;  // index, volume, position per pair; offsets
   const double spmv = f.pairs * (8.0 + 4.0) + n * (8.0 + 8.0 + 8.0);     // values, columns; row map, x, y
-  // one V-cycle: symmetric Gauss-Seidel before and after (4 passes over A) and the residual
+  // one V-cycle: smoothing before and after (4 passes over A: symmetric Gauss-Seidel, or
+  // Chebyshev of degree 2) and the residual
   // (1 SpMV) on every level but the coarsest (a direct solve); transfers are not counted
   auto vcycle = [](const std::vector<std::pair<double, double>>& lv) {
     double bytes = 0.0;
@@ -35,7 +36,7 @@ void bandwidthModel(YamlNode& b, const RunSummary& s, const BenchmarkFigures& f,
     double bytes_per_step;
     const char* note;
   };
-  const Model model[] = {{"correction", 6.0 * pair_pass + n * 8.0 * 21.0, "V, G, two L passes, Laplacian rows (two passes): 6 pair sweeps"},
+  const Model model[] = {{"correction", 4.0 * pair_pass + n * 8.0 * 21.0, "V, G and L (one pass of moments), Laplacian rows (two passes): 4 pair sweeps"},
                          {"helmholtz", per_step_helmholtz, "per iteration: SpMV, Krylov orthogonalisation, V-cycle (levels' nonzeros)"},
                          {"poisson", per_step_poisson, "per iteration: SpMV, Krylov orthogonalisation, V-cycle (levels' nonzeros)"}};
   b["bandwidth"]["stream_triad_bytes_per_s"] = stream;

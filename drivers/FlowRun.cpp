@@ -246,9 +246,7 @@ RunSummary summarize(MPI_Comm comm, const std::string& scene, const FlowSettings
   sum.poisson_preconditioner = choiceName(s.poisson_preconditioner, preconditionerTypes());
   sum.memory_estimate = times.memory_estimate;
   sum.memory_peak = memoryHighWater(comm).max_rank_bytes;
-  double baseline = times.memory_baseline;
-  MPI_Allreduce(MPI_IN_PLACE, &baseline, 1, MPI_DOUBLE, MPI_MAX, comm);
-  sum.memory_baseline = baseline;
+  MPI_Allreduce(&times.memory_baseline, &sum.memory_baseline, 1, MPI_DOUBLE, MPI_MAX, comm);
   sum.memory_marginal = marginalBytesPerParticle(comm, times.memory_baseline, solver.particles().n_owned);
   sum.total_s = MPI_Wtime() - times.start;
   return sum;

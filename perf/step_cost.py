@@ -13,8 +13,8 @@ bytes_per_particle_growth). STREAM runs after the peak is read, so it is not in 
   perf/step_cost.py [--sizes 8000,32768,64000,125000,216000] [--ranks 1,2,4] [--per-rank 64000]
                     [--timed 6] [--out perf/results] [--isph build/drivers/isph] [--set k=v ...]
 """
-import argparse, csv, os, subprocess, sys, tempfile
-import yaml
+import argparse, csv, os, sys
+import isph_bench
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -26,22 +26,11 @@ ap.add_argument("--timed", type=int, default=6, help="timed steps (after 3 warm-
 ap.add_argument("--out", default=os.path.join(root, "perf/results"))
 ap.add_argument("--set", action="append", default=[])
 args = ap.parse_args()
-env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMP_PROC_BIND="false", OMP_WAIT_POLICY="passive")
 PHASES = ("neighbors", "correction", "helmholtz", "poisson", "projection", "advection", "halo", "migrate", "repartition")
 
 
 def bench(np, per_rank):
-    with tempfile.TemporaryDirectory() as out:
-        cmd = ["mpirun", "--oversubscribe", "--bind-to", "none", "-np", str(np), args.isph, os.path.join(root, "drivers/scenes/bench_3d.yaml"),
-               "--output", out, "--set", f"benchmark.particles_per_rank={per_rank}", "--set", "progress.every=0",
-               "--set", "benchmark.warmup_steps=3", "--set", f"benchmark.timed_steps={args.timed}", "--set", "benchmark.min_timed_seconds=0"]
-        for s in args.set:
-            cmd += ["--set", s]
-        p = subprocess.run(cmd, capture_output=True, text=True, env=env)
-        path = os.path.join(out, "report.yaml")
-        if not os.path.exists(path):
-            sys.exit(f"benchmark at np={np}, {per_rank} per rank failed:\n{p.stderr[-2000:]}")
-        return yaml.safe_load(open(path))["isph"]
+    return isph_bench.bench(args.isph, np, per_rank, ["benchmark.warmup_steps=3", f"benchmark.timed_steps={args.timed}", "benchmark.min_timed_seconds=0"] + args.set)
 
 
 def row(np, r):
@@ -70,13 +59,13 @@ def row(np, r):
 
 rows = []
 for n in [int(x) for x in args.sizes.split(",") if x]:
-    rows.append(row(1, bench(1, n)))
+    rows.append({"study": "size", **row(1, bench(1, n))})
 prev = None
 for r in rows:  # the issue's marginal memory: peak growth between consecutive sizes
     r["bytes_per_particle_growth"] = (r["peak_bytes"] - prev["peak_bytes"]) / (r["particles"] - prev["particles"]) if prev else float("nan")
     prev = r
 for np in [int(x) for x in args.ranks.split(",") if x]:
-    r = row(np, bench(np, args.per_rank))
+    r = {"study": "ranks", **row(np, bench(np, args.per_rank))}
     r["bytes_per_particle_growth"] = float("nan")
     rows.append(r)
 if not rows:
@@ -99,8 +88,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-one = [r for r in rows[: len(rows) - len([x for x in args.ranks.split(",") if x])]]
-multi = rows[len(one):]
+one = [r for r in rows if r["study"] == "size"]
+multi = [r for r in rows if r["study"] == "ranks"]
 fig, ax = plt.subplots(2, 2, figsize=(12, 8))
 if one:
     N = [r["particles"] for r in one]

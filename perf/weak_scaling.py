@@ -12,8 +12,8 @@ Writes weak_scaling.csv/png and solver_scaling.csv/png into --out. Debian's pyth
   perf/weak_scaling.py [--ranks 1,2,4] [--per-rank 30000] [--sizes 4000,8000,16000,32000]
                        [--quick] [--out perf/results] [--isph build/drivers/isph] [--set k=v ...]
 """
-import argparse, csv, os, subprocess, sys, tempfile
-import yaml
+import argparse, csv, os, sys
+import isph_bench
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -25,22 +25,10 @@ ap.add_argument("--quick", action="store_true", help="benchmark.quick=true (shor
 ap.add_argument("--out", default=os.path.join(root, "perf/results"))
 ap.add_argument("--set", action="append", default=[])
 args = ap.parse_args()
-env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMP_PROC_BIND="false", OMP_WAIT_POLICY="passive")
 
 
 def bench(np, per_rank):
-    with tempfile.TemporaryDirectory() as out:
-        cmd = ["mpirun", "--oversubscribe", "--bind-to", "none", "-np", str(np), args.isph, os.path.join(root, "drivers/scenes/bench_3d.yaml"),
-               "--output", out, "--set", f"benchmark.particles_per_rank={per_rank}", "--set", "progress.every=0"]
-        if args.quick:
-            cmd += ["--set", "benchmark.quick=true"]
-        for s in args.set:
-            cmd += ["--set", s]
-        p = subprocess.run(cmd, capture_output=True, text=True, env=env)
-        path = os.path.join(out, "report.yaml")
-        if not os.path.exists(path):
-            sys.exit(f"benchmark at np={np} failed:\n{p.stderr[-2000:]}")
-        return yaml.safe_load(open(path))["isph"]
+    return isph_bench.bench(args.isph, np, per_rank, (["benchmark.quick=true"] if args.quick else []) + args.set)
 
 
 os.makedirs(args.out, exist_ok=True)

@@ -226,12 +226,8 @@ private:
     force_rebuild_ = false;
     // room for the half step to the midpoint, whatever the configured skin
     skin_ = mode_.lagrangian() ? std::max(s_.skin, 1.1 * s_.dt * max_speed_) : s_.skin;
-    for (int d = 0; d < Dim; ++d)  // periodic images need the box to hold two cutoffs
-      if (box_.periodic[d] && 2.0 * (disc_.kernel().radius() + skin_) > box_.length(d)) {
-        fail("neighbors", "particles move " + std::to_string(s_.dt * max_speed_) + " per step: with the kernel support that exceeds half the periodic box (" +
-                              std::to_string(0.5 * box_.length(d)) + "); lower time.dt or time.cfl");
-        return;
-      }
+    fail("neighbors", periodicRoomCheck(box_, disc_.kernel().radius() + skin_, s_.dt * max_speed_));
+    if (failed()) return;
     disc_.setSkin(skin_);
     sys_.release();  // the old matrices and hierarchies go first: the peak holds one set
     pattern_ = MatrixPattern();

@@ -56,6 +56,16 @@ std::string neighborCheck(MPI_Comm comm, const NeighborList<MemSpace>& list, int
   return "";
 }
 
+/// Periodic images need the box to hold two cutoffs (kernel support plus the skin that covers
+/// `moved`, the distance a particle moves per step).
+template <int Dim> std::string periodicRoomCheck(const Box<Dim>& box, double cutoff, double moved) {
+  for (int d = 0; d < Dim; ++d)
+    if (box.periodic[d] && 2.0 * cutoff > box.length(d))
+      return "particles move " + std::to_string(moved) + " per step: with the kernel support that exceeds half the periodic box (" +
+             std::to_string(0.5 * box.length(d)) + "); lower time.dt or time.cfl";
+  return "";
+}
+
 /// max |u| over the owned rows of all ranks.
 template <int Dim> double maxSpeed(MPI_Comm comm, int n, const PointView<Dim, MemSpace>& u) {
   double m = maxSquaredNorm(ExecSpace(), n, ConstPointView<Dim, MemSpace>(u));
