@@ -196,7 +196,7 @@ void writeCheckpoint(MPI_Comm comm, const std::string& path, Solver& solver, dou
 
 template <class Solver> void progressLine(const std::string& scene, int n, int steps, double elapsed, const Solver& solver) {
   std::fprintf(stderr, "isph %s: step %d/%d t=%.4g elapsed %.1fs ETA %.1fs | helmholtz %d it, poisson %d it\n", scene.c_str(), n, steps, solver.time(), elapsed,
-               elapsed / n * (steps - n), solver.helmholtzIterations().max, solver.poissonIterations().max);
+               elapsed / n * (steps - n), solver.counts().helmholtz.max, solver.counts().poisson.max);
 }
 
 /// Wall times of a run: its start, the step loop, the timed steps and the warm-up (benchmark);
@@ -232,10 +232,10 @@ RunSummary summarize(MPI_Comm comm, const std::string& scene, const FlowSettings
   sum.divergence = solver.divergenceAfterProjection();
   sum.phase_names = timer.names();
   sum.phases = timer.reduce(comm);
-  sum.helmholtz = solver.helmholtzIterations();
-  sum.poisson = solver.poissonIterations();
-  sum.rebuilds = solver.rebuilds();
-  sum.repartitions = solver.repartitions();
+  sum.helmholtz = solver.counts().helmholtz;
+  sum.poisson = solver.counts().poisson;
+  sum.rebuilds = solver.counts().rebuilds;
+  sum.repartitions = solver.counts().repartitions;
   sum.converged = !solver.failed() && energy.failure().empty();
   sum.finite = energy.finite();
   sum.complete = solver.steps() == plan.steps;

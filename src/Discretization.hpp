@@ -42,9 +42,10 @@ public:
     Kokkos::deep_copy(fraction_, host);
   }
 
-  /// New ghosts, candidate list ordered by matrix column, and the pairs within the support at
-  /// the current positions (collective); refresh() must follow.
-  void rebuild(Particles<Dim>& P) {
+  /// New ghosts, candidate list ordered by matrix column, and (unless `select_now` is false:
+  /// select() then comes later) the pairs within the support at the current positions
+  /// (collective); refresh() must follow.
+  void rebuild(Particles<Dim>& P, bool select_now = true) {
     release();  // the old lists go before the new ones are built: one candidate list at a time
     candidates_ = halo_.build(P, cutoff());
     columns_ = matrixColumns(P, halo_.rank());
@@ -60,7 +61,7 @@ public:
       halo_.update(P.slip);
       halo_.update(P.normal);
     }
-    select(P);
+    if (select_now) select(P);
     if (static_cast<int>(G_.extent(0)) < P.n_owned) {
       G_ = TensorView<Dim, MemSpace>("Isph::Discretization::G", P.n_owned);
       L_ = TensorView<Dim, MemSpace>("Isph::Discretization::L", P.n_owned);

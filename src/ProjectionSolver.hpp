@@ -15,13 +15,7 @@
 /// where they belong, and there div u^{n+1} = (dt/2) tr(grad u grad u) + O(dt^2) (measured
 /// without it: a velocity error proportional to dt, independent of resolution, on ABC flow).
 ///
-/// Modes (src/StepMode.hpp), fixed at construction. Walled (particles with wall data): the
-/// fluid rows come first; walls never move, their rows are the identity in the velocity system
-/// (u = u_w) and the Neumann extension in the pressure system, and the fluid rows see them
-/// through the mirror (kernels/WallMirror.hpp); a periodic box skips all of it. Fixed particles
-/// (Eulerian form): the advection term joins the velocity rows, the constraint is
-/// div u^{n+1} = 0 where they are, and the geometry is computed once. Explicit viscous term
-/// (theta = 0, periodic and Lagrangian only): no Helmholtz matrix, u* from one Laplacian product.
+/// Modes: src/StepMode.hpp says what each does to the step.
 #include "Discretization.hpp"
 #include "LinearSystems.hpp"
 #include "Migration.hpp"
@@ -154,10 +148,8 @@ public:
   const Discretization<Dim, Kernel>& discretization() const { return disc_; }
   double time() const { return time_; }
   int steps() const { return steps_; }
-  int rebuilds() const { return counts_.rebuilds; }
-  int repartitions() const { return counts_.repartitions; }
-  const IterationCount& helmholtzIterations() const { return counts_.helmholtz; }
-  const IterationCount& poissonIterations() const { return counts_.poisson; }
+  /// Iterations and seconds of each system's solves, neighbour rebuilds and repartitions so far.
+  const SolverCounts& counts() const { return counts_; }
   bool failed() const { return !failure_.empty(); }
   const std::string& failure() const { return failure_; }
   /// Solves the last Poisson system again from the same right-hand side and zero guess: the
@@ -231,7 +223,7 @@ private:
     disc_.setSkin(skin_);
     sys_.release();  // the old matrices and hierarchies go first: the peak holds one set
     pattern_ = MatrixPattern();
-    disc_.rebuild(P_);
+    disc_.rebuild(P_, false);  // the step selects its pairs at the midpoint
     const int n = P_.n_owned;
     w_.allocate(n, P_.capacity(), mode_);
     copyRowsTwice<Dim>(ExecSpace(), n, P_.x, w_.coords, w_.x_ref);

@@ -4,6 +4,14 @@
 /// (periodic box, or walls), particle motion (Lagrangian, or fixed: the Eulerian form with the
 /// advection term in the velocity rows) and the viscous term (implicit theta-scheme, or explicit
 /// for comparison). One rule says which combinations run, for the deck check and the solver.
+///
+/// What they do to the step (src/ProjectionSolver.hpp). Walled (particles with wall data): the
+/// fluid rows come first; walls never move, their rows are the identity in the velocity system
+/// (u = u_w) and the Neumann extension in the pressure system, and the fluid rows see them
+/// through the mirror (kernels/WallMirror.hpp); a periodic box skips all of it. Fixed particles
+/// (Eulerian form): the advection term joins the velocity rows, the constraint is
+/// div u^{n+1} = 0 where they are, and the geometry is computed once. Explicit viscous term
+/// (theta = 0, periodic and Lagrangian only): no Helmholtz matrix, u* from one Laplacian product.
 #include <string>
 
 namespace Isph {

@@ -85,7 +85,7 @@ template <class Solver> void checkTwoSteps(Solver& solver) {
   recording = false;
   KT::set_begin_deep_copy_callback(nullptr);
   KT::set_allocate_data_callback(nullptr);
-  ASSERT_EQ(solver.rebuilds(), 1) << "the recorded steps must not rebuild";
+  ASSERT_EQ(solver.counts().rebuilds, 1) << "the recorded steps must not rebuild";
   ASSERT_FALSE(solver.failed()) << solver.failure();
   // Tpetra 13.2 builds a graph from a local graph with a host mirror of its row offsets: one
   // copy of n + 1 offsets per step, since the pattern (the pairs within the support) is new
