@@ -13,7 +13,6 @@
 #include <cstdio>
 
 namespace Isph {
-
 namespace {
 
 /// The run's time step and step count: the steps land exactly on time.end (a benchmark runs
@@ -260,8 +259,8 @@ template <class Solver> BenchmarkFigures benchmarkFigures(Solver& solver, const 
   f.setup_s = MPI_Wtime() - times.start - times.timed_s - times.warmup_s;
   f.velocity_rms_relative = err.velocity_rms_relative;
   f.pairs = static_cast<double>(solver.globalCounts()[2]);
-  f.helmholtz_levels = solver.helmholtzLevels();
-  f.poisson_levels = solver.poissonLevels();
+  f.helmholtz_levels = solver.systems().helmholtzLevels();
+  f.poisson_levels = solver.systems().poissonLevels();
   std::tie(f.reproduce_difference, f.reproduce_same_iterations) = solver.reproducePoisson();
   f.solves_converged = !solver.failed();
   f.solver_failure = solver.failure();
@@ -383,7 +382,6 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
     solver.restoreStepStart();
     if (!options.output_dir.empty()) writeCheckpoint<Dim>(comm, options.output_dir + "/last_good.h5", solver, plan.dt, ke_initial, record);
   }
-
   return reportRun(comm, scene, s, deck, options, c, solver, timer, energy, record, plan,
                    {t_start, loop_s, timed_s, warmup_s, memory_estimate, memory_baseline});
 }

@@ -127,15 +127,12 @@ public:
   }
 
   Particles<Dim>& particles() { return P_; }
-  /// The next step starts with a neighbour rebuild (after a checkpoint, so that a run restarted
-  /// from it does exactly what this one does).
+  /// The next step starts with a rebuild (after a checkpoint: a restart from it does the same).
   void requestRebuild() { force_rebuild_ = true; }
   std::vector<double> partitionBoxes() const { return partitioner_.hasBoxes() ? partitioner_.boxes() : std::vector<double>(); }
-  /// The counters a report accumulates, for a checkpoint.
-  void save(RunState& r) const { counts_.save(r); }
-  /// Puts back the state the current step started from (after a failed step): the owned
-  /// particles, and the time and step count if the step had completed. The solver then stands at
-  /// the last good step.
+  void save(RunState& r) const { counts_.save(r); }  ///< the counters a report accumulates, for a checkpoint
+  /// After a failed step: the owned particles, time and step count back to where the step began
+  /// (the last good step).
   void restoreStepStart() {
     if (!step_started_) return;
     step_started_ = false;
@@ -164,17 +161,15 @@ public:
     MPI_Allreduce(MPI_IN_PLACE, d, 2, MPI_DOUBLE, MPI_MAX, comm_);
     return {d[1] > 0.0 ? d[0] / d[1] : d[0], st.iterations == last_poisson_iterations_};
   }
-  /// Rows and nonzeros per multigrid level (finest first) of the current hierarchies.
-  std::vector<std::pair<double, double>> helmholtzLevels() const { return sys_.helmholtzLevels(); }
-  std::vector<std::pair<double, double>> poissonLevels() const { return sys_.poissonLevels(); }
+  /// The two implicit systems (their hierarchies' levels, for the bandwidth model).
+  const LinearSystems& systems() const { return sys_; }
   /// Owned particles, owned fluid particles and neighbour pairs of the owned rows, summed over ranks.
   std::array<long long, 3> globalCounts() const {
     std::array<long long, 3> c{P_.n_owned, disc_.numFluid(), static_cast<long long>(disc_.neighbors().numPairs())};
     MPI_Allreduce(MPI_IN_PLACE, c.data(), 3, MPI_LONG_LONG, MPI_SUM, comm_);
     return c;
   }
-  /// What is left of the divergence constraint after the last projection,
-  /// max |div u^{n+1} - dt/2 tr(grad u grad u)| h / |u|_max (a diagnostic).
+  /// Diagnostic: max |div u^{n+1} - dt/2 tr(grad u grad u)| h / |u|_max after the last projection.
   double divergenceAfterProjection() const { return divergence_; }
 
 private:
