@@ -38,21 +38,54 @@ KOKKOS_INLINE_FUNCTION void forStencilRanges(const CellGrid<Dim>& g, const Kokko
   }
 }
 
-/// Sorts v[begin, end) ascending: Shell sort with Ciura's gaps, in place and without recursion
+/// Sorts v[0, n) ascending: Shell sort with Ciura's gaps, in place and without recursion
 /// (a row of a few hundred entries, gathered cell by cell, is far from sorted: insertion sort
 /// alone costs its length squared).
-template <class View> KOKKOS_INLINE_FUNCTION void shellSort(const View& v, size_t begin, size_t end) {
+KOKKOS_INLINE_FUNCTION void shellSort(int* v, int n) {
   constexpr int gaps[8] = {701, 301, 132, 57, 23, 10, 4, 1};
-  const size_t n = end - begin;
   for (int g = 0; g < 8; ++g) {
-    const size_t gap = gaps[g];
-    for (size_t k = gap; k < n; ++k) {
-      const auto t = v(begin + k);
-      size_t p = k;
-      for (; p >= gap && v(begin + p - gap) > t; p -= gap) v(begin + p) = v(begin + p - gap);
-      v(begin + p) = t;
+    const int gap = gaps[g];
+    for (int k = gap; k < n; ++k) {
+      const int t = v[k];
+      int p = k;
+      for (; p >= gap && v[p - gap] > t; p -= gap) v[p] = v[p - gap];
+      v[p] = t;
     }
   }
+}
+
+constexpr int radix_sort_capacity = 1024;  ///< longest row the radix sort takes (its buffer)
+
+/// Sorts v[0, n) of non-negative ints ascending: least-significant-digit radix sort on 8-bit
+/// digits of v - min(v), as many passes as the row's range needs (a row of a 3D list spans
+/// 2-3 bytes of indices). No data-dependent branches: the comparison sorts above spent most
+/// of their time in mispredicted branches (measured: 39 ns per entry for Shell sort on rows of
+/// 390). Rows longer than radix_sort_capacity go to shellSort.
+KOKKOS_INLINE_FUNCTION void sortRow(int* v, int n) {
+  if (n > radix_sort_capacity) return shellSort(v, n);
+  int lo = 0, hi = 0;
+  for (int k = 0; k < n; ++k) {
+    lo = k == 0 || v[k] < lo ? v[k] : lo;
+    hi = k == 0 || v[k] > hi ? v[k] : hi;
+  }
+  int buffer[radix_sort_capacity];
+  int *src = v, *dst = buffer;
+  const unsigned range = static_cast<unsigned>(hi - lo);
+  for (int shift = 0; shift < 32 && (range >> shift) != 0; shift += 8) {
+    int start[256] = {};
+    for (int k = 0; k < n; ++k) ++start[(static_cast<unsigned>(src[k] - lo) >> shift) & 255u];
+    for (int b = 0, sum = 0; b < 256; ++b) {
+      const int c = start[b];
+      start[b] = sum;
+      sum += c;
+    }
+    for (int k = 0; k < n; ++k) dst[start[(static_cast<unsigned>(src[k] - lo) >> shift) & 255u]++] = src[k];
+    int* t = src;
+    src = dst;
+    dst = t;
+  }
+  if (src != v)
+    for (int k = 0; k < n; ++k) v[k] = src[k];
 }
 }  // namespace Detail
 
@@ -73,6 +106,9 @@ NeighborList<typename ExecSpace::memory_space> buildNeighborList(const ExecSpace
   list.n_rows = n_rows;
   list.offset = Kokkos::View<size_t*, Mem>(Kokkos::view_alloc(space, "Isph::NeighborList::offset"), n_rows + 1);
   auto offset = list.offset;
+  // f(p, inside) for every cell-ordered point p in the stencil of point i; the callers add and
+  // write without branching on `inside` (it is true for about a quarter of the points, at
+  // random: as a branch it was mispredicted most of the time)
   auto visit = KOKKOS_LAMBDA(int i, auto&& f) {
     int c[Dim];
     double xi[Dim];
@@ -87,14 +123,14 @@ NeighborList<typename ExecSpace::memory_space> buildNeighborList(const ExecSpace
           const double e = xi[d] - cx(p, d);
           r2 += e * e;
         }
-        if (r2 < cut2) f(cpts(p));
+        f(p, r2 < cut2);
       }
     });
   };
   Kokkos::parallel_for(
       "Isph::NeighborList::count", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) {
         size_t count = 0;
-        visit(i, [&](int) { ++count; });
+        visit(i, [&](int, bool inside) { count += inside ? 1 : 0; });
         offset(i) = count;
       });
   size_t total = 0;
@@ -110,11 +146,16 @@ NeighborList<typename ExecSpace::memory_space> buildNeighborList(const ExecSpace
   auto index = list.index;
   Kokkos::parallel_for(
       "Isph::NeighborList::fill", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) {
-        const size_t begin = offset(i);
-        size_t end = begin;
-        visit(i, [&](int j) { index(end++) = j; });
-        Detail::shellSort(index, begin, end);
+        const size_t last = offset(i + 1);
+        size_t end = offset(i);
+        visit(i, [&](int p, bool inside) {
+          if (end < last) index(end) = cpts(p);  // kept only if end moves past it
+          end += inside ? 1 : 0;
+        });
       });
+  Kokkos::parallel_for(  // its own kernel: the sort's buffers stay out of the search's registers
+      "Isph::NeighborList::sort", Policy(space, 0, n_rows),
+      KOKKOS_LAMBDA(int i) { Detail::sortRow(index.data() + offset(i), static_cast<int>(offset(i + 1) - offset(i))); });
   return list;
 }
 

@@ -68,8 +68,12 @@ NeighborList<typename ExecSpace::memory_space> selectNeighbors(const ExecSpace& 
   Kokkos::parallel_for(
       "Isph::NeighborSelect::fill", Policy(space, 0, n), KOKKOS_LAMBDA(int i) {
         size_t p = offset(i);
-        for (size_t k = coff(i); k < coff(i + 1); ++k)
-          if (inside(i, cidx(k))) index(p++) = cidx(k);
+        const size_t last = offset(i + 1);
+        for (size_t k = coff(i); k < coff(i + 1); ++k) {  // no branch on inside(): see NeighborList
+          const int j = cidx(k);
+          if (p < last) index(p) = j;
+          p += inside(i, j) ? 1 : 0;
+        }
       });
   NeighborList<typename ExecSpace::memory_space> list;
   list.n_rows = n;

@@ -154,3 +154,38 @@ TYPED_TEST(NeighborListTest, PeriodicBoxBarelyTwiceTheCutoff) {
   Box<3> b3{{0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, {true, true, true}};
   checkPeriodic<TypeParam, 3>(b3, {6, 6, 6}, 0.4, cutoff);
 }
+
+TYPED_TEST(NeighborListTest, RowSortAgainstStdSort) {
+  // the radix path (ranges of 1 to 4 bytes, duplicates, empty and one-entry rows) and the
+  // Shell sort beyond its capacity, one row per work item
+  using Mem = typename TypeParam::memory_space;
+  const int cap = Detail::radix_sort_capacity;
+  const std::vector<int> lengths{0, 1, 2, 7, 390, cap, cap + 1, 3000};
+  const std::vector<long long> ranges{1, 200, 70000, 20000000, 2147483647LL};
+  std::vector<size_t> offset{0};
+  std::vector<int> values;
+  std::uint64_t seed = 11;
+  for (int n : lengths)
+    for (long long range : ranges) {
+      for (int k = 0; k < n; ++k) values.push_back(static_cast<int>((0.5 + 0.5 * uniformSigned(seed, values.size(), 0)) * range) % 2147483647);
+      offset.push_back(values.size());
+      ++seed;
+    }
+  Kokkos::View<int*, Mem> v("Isph::Test::rows", values.size());
+  Kokkos::View<size_t*, Mem> off("Isph::Test::offset", offset.size());
+  auto hv = Kokkos::create_mirror_view(v);
+  auto ho = Kokkos::create_mirror_view(off);
+  for (size_t k = 0; k < values.size(); ++k) hv(k) = values[k];
+  for (size_t r = 0; r < offset.size(); ++r) ho(r) = offset[r];
+  Kokkos::deep_copy(v, hv);
+  Kokkos::deep_copy(off, ho);
+  Kokkos::parallel_for(
+      "Isph::Test::sortRows", Kokkos::RangePolicy<TypeParam>(0, static_cast<int>(offset.size()) - 1),
+      KOKKOS_LAMBDA(int r) { Detail::sortRow(v.data() + off(r), static_cast<int>(off(r + 1) - off(r))); });
+  const auto got = IsphTest::toHost(v);
+  for (size_t r = 0; r + 1 < offset.size(); ++r) {
+    std::vector<int> want(values.begin() + offset[r], values.begin() + offset[r + 1]);
+    std::sort(want.begin(), want.end());
+    for (size_t k = offset[r]; k < offset[r + 1]; ++k) ASSERT_EQ(got(k), want[k - offset[r]]) << "row " << r << " entry " << k - offset[r];
+  }
+}
