@@ -40,8 +40,37 @@ void correctedLaplacian(const ExecSpace& space, const Neighborhood<Dim, typename
       });
 }
 
+namespace Detail {
+/// Row i's coefficients, given B_i = G_i^T b_i (how the row sees grad f_i); every entry
+/// written (coincident points: 0), the diagonal last so that the row sums to zero.
+template <int Dim, class MemSpace, class Kernel>
+KOKKOS_INLINE_FUNCTION void laplacianRow(const Neighborhood<Dim, MemSpace>& nb, const Kernel& w, const ConstScalarView<MemSpace>& volume,
+                                         const ConstTensorView<Dim, MemSpace>& L, const double (&B)[Dim], int i, const ScalarView<MemSpace>& coeff) {
+  size_t diag = nb.offset(i);
+  double row_sum = 0.0;
+  for (size_t k = nb.offset(i); k < nb.offset(i + 1); ++k) {
+    const int j = nb.index(k);
+    double r[Dim], r2 = 0.0, Br = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      r[d] = nb.x(i, d) - nb.x(j, d);
+      r2 += r[d] * r[d];
+      Br += B[d] * r[d];
+    }
+    if (j == i) diag = k;
+    double a = 0.0;
+    if (r2 > 0.0) {  // -2 s_ij V_j / r from (f_i - f_j)/r, and -(B . grad W_ij) V_j from -e . grad f_i
+      const double rn = Math::sqrt(r2);
+      a = -2.0 * laplacianPairWeight<Dim, MemSpace>(L, w, i, r, rn) * volume(j) / rn - Br * w.derivative(rn) / rn * volume(j);
+    }
+    coeff(k) = a;
+    row_sum += a;
+  }
+  coeff(diag) -= row_sum;
+}
+}  // namespace Detail
+
 /// Row coefficients a_k (aligned with nb.index) with lap f_i = sum_k a_k f(index_k). Each row
-/// sums to zero: constants are in the null space.
+/// sums to zero: constants are in the null space. Two passes: b_i, then the row.
 template <class ExecSpace, int Dim, class Kernel>
 void laplacianCoefficients(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, const Kernel& w,
                            const ConstScalarView<typename ExecSpace::memory_space>& volume, const ConstTensorView<Dim, typename ExecSpace::memory_space>& G,
@@ -55,26 +84,27 @@ void laplacianCoefficients(const ExecSpace& space, const Neighborhood<Dim, typen
           const double c = 2.0 * Detail::laplacianPairWeight<Dim, Mem>(L, w, i, r, rn) * volume(j) / rn;
           for (int d = 0; d < Dim; ++d) b[d] += c * r[d];
         });
-        double bG[Dim];  // b^T G_i
+        double B[Dim];  // G_i^T b_i
         for (int n = 0; n < Dim; ++n) {
-          bG[n] = 0.0;
-          for (int m = 0; m < Dim; ++m) bG[n] += b[m] * G(i, m, n);
+          B[n] = 0.0;
+          for (int m = 0; m < Dim; ++m) B[n] += b[m] * G(i, m, n);
         }
-        size_t diag = nb.offset(i);
-        for (size_t k = nb.offset(i); k < nb.offset(i + 1); ++k) {
-          coeff(k) = 0.0;
-          if (nb.index(k) == i) diag = k;
-        }
-        double row_sum = 0.0;
-        nb.forPairs(i, [&](size_t k, int j, const double(&r)[Dim], double rn) {
-          double bGr = 0.0;
-          for (int d = 0; d < Dim; ++d) bGr += bG[d] * r[d];
-          // -2 s_ij V_j / r  from (f_i - f_j)/r, and -(b . G grad W_ij) V_j from -e . grad f_i
-          const double a = -2.0 * Detail::laplacianPairWeight<Dim, Mem>(L, w, i, r, rn) * volume(j) / rn - bGr * w.derivative(rn) / rn * volume(j);
-          coeff(k) = a;
-          row_sum += a;
-        });
-        coeff(diag) -= row_sum;
+        Detail::laplacianRow<Dim, Mem>(nb, w, volume, L, B, i, coeff);
+      });
+}
+
+/// The same rows in one pass, from B_i = G_i^T b_i given (computeCorrections() sums it with
+/// the correction tensors' moments).
+template <class ExecSpace, int Dim, class Kernel>
+void laplacianCoefficients(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, const Kernel& w,
+                           const ConstScalarView<typename ExecSpace::memory_space>& volume, const ConstTensorView<Dim, typename ExecSpace::memory_space>& L,
+                           const ConstPointView<Dim, typename ExecSpace::memory_space>& B, const ScalarView<typename ExecSpace::memory_space>& coeff) {
+  using Mem = typename ExecSpace::memory_space;
+  Kokkos::parallel_for(
+      "Isph::LaplacianCoefficients", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
+        double b[Dim];
+        for (int d = 0; d < Dim; ++d) b[d] = B(i, d);
+        Detail::laplacianRow<Dim, Mem>(nb, w, volume, L, b, i, coeff);
       });
 }
 

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Benchmark (not a test): neighbour search and corrected-operator throughput on perturbed
-// lattices in a periodic box, min/median/max over repeats, for every execution space of this
-// Kokkos build (thread count from OMP_NUM_THREADS). Prints a table and, with --yaml, YAML.
+// lattices in a periodic box (also the Verlet rows of bench_3d, support + 1.5 spacings, and the
+// per-step selection from them), min/median/max over repeats, for every execution space of
+// this Kokkos build (thread count from OMP_NUM_THREADS). Prints a table and, with --yaml, YAML.
 //   kernels_throughput [--dim 2|3|both] [--sizes N,N,...] [--repeats R] [--tiny] [--yaml]
 #include <kernels/CorrectedGradient.hpp>
 #include <kernels/CorrectedLaplacian.hpp>
-#include <kernels/GradientCorrection.hpp>
 #include <kernels/LaplacianCorrection.hpp>
 #include <kernels/Lattice.hpp>
+#include <kernels/NeighborSelect.hpp>
 #include <kernels/PeriodicImages.hpp>
 #include <kernels/Volume.hpp>
 #include <kernels/WendlandC2.hpp>
@@ -75,6 +76,20 @@ template <class Space, int Dim> void bench(long long target, int repeats, std::v
     pts = appendPeriodicImages(space, ConstPointView<Dim, Mem>(x), n, box, w.radius());
     list = buildNeighborList(space, ConstPointView<Dim, Mem>(pts.x), n, n + pts.numImages(), w.radius());
   });
+  // the step's path: candidates within the support plus a skin of 1.5 spacings (bench_3d's) at
+  // a rebuild, then the pairs within the support selected from them (every step)
+  WithImages<Dim, Mem> skin_pts;
+  NeighborList<Mem> candidates;
+  const double skin_cutoff = w.radius() + 1.5 / m;
+  const Stat verlet = timeIt(repeats, [&] {
+    skin_pts = appendPeriodicImages(space, ConstPointView<Dim, Mem>(x), n, box, skin_cutoff);
+    candidates = buildNeighborList(space, ConstPointView<Dim, Mem>(skin_pts.x), n, n + skin_pts.numImages(), skin_cutoff);
+  });
+  SelectedList<Mem> store;
+  const Stat select = timeIt(repeats, [&] { selectNeighbors(space, ConstPointView<Dim, Mem>(skin_pts.x), candidates, w.radius(), store); });
+  skin_pts = {};
+  candidates = {};
+  store = {};
   const int total = n + pts.numImages();
   Neighborhood<Dim, Mem> nb(pts.x, list);
   ScalarView<Mem> V("Isph::Bench::V", total), f("Isph::Bench::f", total), lap("Isph::Bench::lap", n), coeff("Isph::Bench::a", list.numPairs());
@@ -87,8 +102,7 @@ template <class Space, int Dim> void bench(long long target, int repeats, std::v
   const Stat correction = timeIt(repeats, [&] {
     computeVolumes(space, nb, w, V);
     copyToImages(space, pts.source, n, V);
-    computeGradientCorrection(space, nb, w, ConstScalarView<Mem>(V), G);
-    computeLaplacianCorrection(space, nb, w, ConstScalarView<Mem>(V), ConstTensorView<Dim, Mem>(G), L);
+    computeCorrections(space, nb, w, ConstScalarView<Mem>(V), G, L);  // the step's path: G and L in one pass
   });
   const Stat gradient =
       timeIt(repeats, [&] { correctedGradient(space, nb, w, ConstScalarView<Mem>(V), ConstTensorView<Dim, Mem>(G), ConstScalarView<Mem>(f), grad); });
@@ -99,8 +113,13 @@ template <class Space, int Dim> void bench(long long target, int repeats, std::v
       timeIt(repeats, [&] { laplacianCoefficients(space, nb, w, ConstScalarView<Mem>(V), ConstTensorView<Dim, Mem>(G), ConstTensorView<Dim, Mem>(L), coeff); });
   const int threads = Space().concurrency();
   const std::string name = Space::name();
-  for (auto& [phase, t] : std::vector<std::pair<std::string, Stat>>{
-           {"neighbor_search", search}, {"correction_tensors", correction}, {"gradient", gradient}, {"laplacian", laplacian}, {"laplacian_rows", rows_fill}})
+  for (auto& [phase, t] : std::vector<std::pair<std::string, Stat>>{{"neighbor_search", search},
+                                                                    {"verlet_search", verlet},
+                                                                    {"verlet_select", select},
+                                                                    {"correction_tensors", correction},
+                                                                    {"gradient", gradient},
+                                                                    {"laplacian", laplacian},
+                                                                    {"laplacian_rows", rows_fill}})
     rows.push_back({name, threads, Dim, n, list.numPairs(), phase, t});
 }
 

@@ -65,6 +65,7 @@ public:
     if (static_cast<int>(G_.extent(0)) < P.n_owned) {
       G_ = TensorView<Dim, MemSpace>("Isph::Discretization::G", P.n_owned);
       L_ = TensorView<Dim, MemSpace>("Isph::Discretization::L", P.n_owned);
+      B_ = PointView<Dim, MemSpace>("Isph::Discretization::B", P.n_owned);
     }
   }
   /// Lets go of the lists (until the next rebuild).
@@ -88,7 +89,7 @@ public:
     fluid_.x = P.x;
     computeVolumes(space, fluid_, w_, P.volume);
     halo_.update(P.volume);
-    computeCorrections(space, fluid_, w_, ConstScalarView<MemSpace>(P.volume), G_, L_);
+    computeCorrections(space, fluid_, w_, ConstScalarView<MemSpace>(P.volume), G_, L_, B_);
   }
 
   double cutoff() const { return w_.radius() + skin_; }
@@ -132,9 +133,10 @@ public:
                              ConstScalarView<MemSpace>(P.slip), ConstPointView<Dim, MemSpace>(P.normal), ConstScalarView<MemSpace>(P.volume), G(),
                              ConstPointView<Dim, MemSpace>(u), out);
   }
-  /// Laplacian rows on the neighbour list's pattern (what the implicit solver assembles), fluid rows.
+  /// Laplacian rows on the neighbour list's pattern (what the implicit solver assembles), fluid
+  /// rows; after refresh() (one pass, with its B).
   void laplacianRows(const Particles<Dim>& P, const ScalarView<MemSpace>& coeff) const {
-    laplacianCoefficients(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), G(), L(), coeff);
+    laplacianCoefficients(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), L(), ConstPointView<Dim, MemSpace>(B_), coeff);
   }
   /// rows += scale (a . grad) on the fluid rows (Eulerian form: the advection term).
   void addConvection(const Particles<Dim>& P, const PointView<Dim, MemSpace>& a, double scale, const ScalarView<MemSpace>& rows) const {
@@ -167,6 +169,7 @@ private:
   MatrixColumns columns_;
   Neighborhood<Dim, MemSpace> nb_, fluid_;
   TensorView<Dim, MemSpace> G_, L_;
+  PointView<Dim, MemSpace> B_;  ///< the Laplacian rows' gradient term (computeCorrections)
 };
 
 }  // namespace Isph

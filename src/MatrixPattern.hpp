@@ -98,25 +98,15 @@ template <int Dim> MatrixColumns matrixColumns(const Particles<Dim>& P, int my_r
   return mc;
 }
 
-/// Sorts each row of `list` by column (insertion sort: rows are sorted by index already, and
-/// only periodic images of owned particles are out of column order).
+/// Sorts each row of `list` by column, stably (rows sorted by index stay so among the
+/// periodic images of one particle, whose columns are equal).
 inline void orderByColumn(const NeighborList<MemSpace>& list, const MatrixColumns& columns) {
   const auto offset = list.offset;
   const auto index = list.index;
   const auto col = columns.col;
   Kokkos::parallel_for(
-      "Isph::MatrixPattern::orderByColumn", Kokkos::RangePolicy<ExecSpace>(0, list.n_rows), KOKKOS_LAMBDA(int i) {
-        const size_t b = offset(i), e = offset(i + 1);
-        for (size_t k = b + 1; k < e; ++k) {
-          const int j = index(k), c = col(j);
-          size_t p = k;
-          while (p > b && col(index(p - 1)) > c) {
-            index(p) = index(p - 1);
-            --p;
-          }
-          index(p) = j;
-        }
-      });
+      "Isph::MatrixPattern::orderByColumn", Kokkos::RangePolicy<ExecSpace>(0, list.n_rows),
+      KOKKOS_LAMBDA(int i) { Detail::sortRow(index.data() + offset(i), static_cast<int>(offset(i + 1) - offset(i)), [&](int j) { return col(j); }); });
   Kokkos::fence();
 }
 

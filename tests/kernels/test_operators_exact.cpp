@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Consistency: the corrected gradient and divergence are exact for linear fields and the
 // corrected Laplacian for quadratic ones, on lattices perturbed by up to half a spacing; the
-// assembled Laplacian row applied to a field equals the operator.
+// assembled Laplacian row applied to a field equals the operator; the one-pass corrections (G,
+// L and the rows' gradient term from one set of moments) equal the separate ones.
 #include "Discretization.hpp"
 #include <cmath>
 
@@ -99,4 +100,37 @@ TYPED_TEST(ExactnessTest, LaplacianRowsSumToZeroAndVolumesTileTheBox) {
     vsum += V(i);
   }
   EXPECT_NEAR(vsum, 1.0, 0.02);  // Shepard volumes approximate the unit box's area
+}
+
+namespace {
+template <class Space, int Dim> void checkOnePassCorrections(int m, double chi) {
+  using Mem = typename Space::memory_space;
+  IsphTest::Discretization<Space, Dim> disc(m, chi);  // G and L by the separate kernels
+  TensorView<Dim, Mem> G("Isph::Test::G1", disc.n), L("Isph::Test::L1", disc.n);
+  PointView<Dim, Mem> B("Isph::Test::B", disc.n);
+  computeCorrections(Space(), disc.nb, disc.w, disc.V(), G, L, B);
+  ScalarView<Mem> rows("Isph::Test::rows", disc.list.numPairs());
+  laplacianCoefficients(Space(), disc.nb, disc.w, disc.V(), ConstTensorView<Dim, Mem>(L), ConstPointView<Dim, Mem>(B), rows);
+  auto g0 = IsphTest::toHost(disc.G), l0 = IsphTest::toHost(disc.L), g1 = IsphTest::toHost(G), l1 = IsphTest::toHost(L);
+  for (int i = 0; i < disc.n; ++i)
+    for (int a = 0; a < Dim; ++a)
+      for (int b = 0; b < Dim; ++b) {
+        ASSERT_NEAR(g1(i, a, b), g0(i, a, b), 1e-12 * (1.0 + std::abs(g0(i, a, b)))) << "G, row " << i;
+        ASSERT_NEAR(l1(i, a, b), l0(i, a, b), 1e-10 * (1.0 + std::abs(l0(i, a, b)))) << "L, row " << i;
+      }
+  auto want = IsphTest::toHost(disc.coefficients()), got = IsphTest::toHost(rows);
+  auto off = IsphTest::toHost(disc.list.offset);
+  for (int i = 0; i < disc.n; ++i) {
+    double scale = 0.0;
+    for (size_t k = off(i); k < off(i + 1); ++k) scale = std::max(scale, std::abs(want(k)));
+    for (size_t k = off(i); k < off(i + 1); ++k) ASSERT_NEAR(got(k), want(k), 1e-10 * scale) << "row " << i << " entry " << k - off(i);
+  }
+}
+}  // namespace
+
+TYPED_TEST(ExactnessTest, OnePassCorrectionsEqualSeparateOnes) {
+  for (double chi : {0.0, 0.25, 0.5}) {
+    checkOnePassCorrections<TypeParam, 2>(20, chi);
+    checkOnePassCorrections<TypeParam, 3>(10, chi);
+  }
 }
