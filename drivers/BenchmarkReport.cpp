@@ -36,7 +36,7 @@ void bandwidthModel(YamlNode& b, const RunSummary& s, const BenchmarkFigures& f,
     double bytes_per_step;
     const char* note;
   };
-  const Model model[] = {{"correction", 4.0 * pair_pass + n * 8.0 * 21.0, "V, G and L (one pass of moments), Laplacian rows (two passes): 4 pair sweeps"},
+  const Model model[] = {{"correction", 3.0 * pair_pass + n * 8.0 * 24.0, "V; G, L and B (one pass of moments); Laplacian rows (one pass): 3 pair sweeps"},
                          {"helmholtz", per_step_helmholtz, "per iteration: SpMV, Krylov orthogonalisation, V-cycle (levels' nonzeros)"},
                          {"poisson", per_step_poisson, "per iteration: SpMV, Krylov orthogonalisation, V-cycle (levels' nonzeros)"}};
   b["bandwidth"]["stream_triad_bytes_per_s"] = stream;

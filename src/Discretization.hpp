@@ -133,6 +133,13 @@ public:
                              ConstScalarView<MemSpace>(P.slip), ConstPointView<Dim, MemSpace>(P.normal), ConstScalarView<MemSpace>(P.volume), G(),
                              ConstPointView<Dim, MemSpace>(u), out);
   }
+  /// velocityGradient() of u and the divergence of v (walls: through the mirror) in one pass.
+  void gradientAndDivergence(const Particles<Dim>& P, const PointView<Dim, MemSpace>& u, const TensorView<Dim, MemSpace>& gu, const PointView<Dim, MemSpace>& v,
+                             const ScalarView<MemSpace>& div) const {
+    mirroredGradientAndDivergence(ExecSpace(), fluid_, w_, mirror_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.depth),
+                                  ConstScalarView<MemSpace>(P.slip), ConstPointView<Dim, MemSpace>(P.normal), ConstScalarView<MemSpace>(P.volume), G(),
+                                  ConstPointView<Dim, MemSpace>(u), gu, ConstPointView<Dim, MemSpace>(v), div);
+  }
   /// Laplacian rows on the neighbour list's pattern (what the implicit solver assembles), fluid
   /// rows; after refresh() (one pass, with its B).
   void laplacianRows(const Particles<Dim>& P, const ScalarView<MemSpace>& coeff) const {

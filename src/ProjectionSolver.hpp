@@ -289,9 +289,8 @@ private:
     const int nf = disc_.numFluid();
     copyRows<Dim>(ExecSpace(), P_.n_owned, w_.ustar_cols, w_.ustar);
     disc_.halo().update(w_.ustar);
-    disc_.halo().update(P_.u);  // u^n
-    divergence(w_.ustar, w_.div);
-    disc_.velocityGradient(P_, P_.u, w_.grad_u);  // for tr(grad u grad u) = sum_ab d_a u_b d_b u_a
+    disc_.halo().update(P_.u);                                           // u^n
+    disc_.gradientAndDivergence(P_, P_.u, w_.grad_u, w_.ustar, w_.div);  // grad u^n for tr(grad u grad u) = sum_ab d_a u_b d_b u_a; div u*
     poissonRhs(ExecSpace(), P_.n_owned, nf, -s_.density / s_.dt, constraintHalfDt(), ConstScalarView<MemSpace>(w_.div), ctensor(w_.grad_u), w_.b, w_.dp_cols);
     // a pinned row turns any inconsistency into a point source there: make b as consistent as
     // the volumes (nearly the left null vector) allow. The shift sends it into the constant.

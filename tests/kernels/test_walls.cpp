@@ -187,3 +187,34 @@ TYPED_TEST(WallTest, NeumannRowsKeepConstantsAndHolmesFindsTheFirstLayer) {
 }
 
 }  // namespace
+
+TYPED_TEST(WallTest, GradientAndDivergenceInOnePassMatchTheSeparateKernels) {
+  using Mem = typename TypeParam::memory_space;
+  Channel<TypeParam> c(16, 0.3, 0.5, 2.0, -0.2, -1.0);  // a Robin bottom and a no-slip top
+  TypeParam space;
+  const WallMirror mirror{0.25 * c.dx, true};
+  PointView<2, Mem> v("Isph::Test::v", c.total);  // a second field, not linear: the mirror is not exact for it
+  const auto x = c.x;
+  Kokkos::parallel_for(
+      "Isph::Test::field", Kokkos::RangePolicy<TypeParam>(0, c.total), KOKKOS_LAMBDA(int k) {
+        v(k, 0) = Kokkos::Experimental::sin(6.283185307179586 * x(k, 0)) * x(k, 1);
+        v(k, 1) = x(k, 1) * x(k, 1) - 0.4 * x(k, 0);
+      });
+  const Kokkos::View<const int*, Mem> kind(c.kind);
+  const ConstScalarView<Mem> depth(c.depth), slip(c.slip), volume(c.volume);
+  const ConstPointView<2, Mem> normal(c.normal), u(c.u), cv(v);
+  const ConstTensorView<2, Mem> G(c.G);
+  TensorView<2, Mem> gu("Isph::Test::gu", c.n_fluid), gu1("Isph::Test::gu1", c.n_fluid), gv("Isph::Test::gv", c.n_fluid);
+  ScalarView<Mem> div("Isph::Test::div", c.n_fluid);
+  mirroredVelocityGradient(space, c.nb, c.w, mirror, kind, depth, slip, normal, volume, G, u, gu);
+  mirroredVelocityGradient(space, c.nb, c.w, mirror, kind, depth, slip, normal, volume, G, cv, gv);
+  mirroredGradientAndDivergence(space, c.nb, c.w, mirror, kind, depth, slip, normal, volume, G, u, gu1, cv, div);
+  auto a = IsphTest::toHost(gu), b = IsphTest::toHost(gu1), g = IsphTest::toHost(gv);
+  auto d = IsphTest::toHost(div);
+  for (int i = 0; i < c.n_fluid; ++i) {
+    for (int p = 0; p < 2; ++p)
+      for (int q = 0; q < 2; ++q) ASSERT_NEAR(b(i, p, q), a(i, p, q), 1e-12 * (1.0 + std::abs(a(i, p, q)))) << "row " << i;
+    const double trace = g(i, 0, 0) + g(i, 1, 1);
+    ASSERT_NEAR(d(i), trace, 1e-12 * (1.0 + std::abs(g(i, 0, 0)) + std::abs(g(i, 1, 1)))) << "row " << i;
+  }
+}

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A Kokkos Tools library (not linked into isph): time per kernel label, and the live bytes per
+// View label at the high-water mark of all Kokkos allocations (isph's, Tpetra's, MueLu's).
+// Printed to stderr at exit. STREAM's buffers (Isph::Stream::*) are left out: they are allocated
+// after the step's peak. The allocation figures count what was allocated, not what was touched
+// (peak resident memory can be lower).
+//   KOKKOS_PROFILE_LIBRARY=build/perf/libisph_kokkos_profile.so isph deck.yaml
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+struct Profile {
+  std::map<std::string, long long> live, at_peak;                          // bytes by label
+  std::unordered_map<const void*, std::pair<std::string, long long>> ptr;  // allocation -> label, bytes
+  long long total = 0, peak = 0;
+  std::unordered_map<uint64_t, std::pair<std::string, Clock::time_point>> open;
+  std::map<std::string, std::pair<double, long>> kernel;  // seconds and calls by label
+  uint64_t next_id = 1;
+
+  template <class T> static std::vector<std::pair<T, std::string>> largest(const std::vector<std::pair<T, std::string>>& v, size_t count) {
+    auto s = v;
+    std::sort(s.rbegin(), s.rend());
+    if (s.size() > count) s.resize(count);
+    return s;
+  }
+  ~Profile() {
+    std::vector<std::pair<double, std::string>> k;
+    double sum = 0.0;
+    for (const auto& [name, e] : kernel) {
+      k.push_back({e.first, name + " x" + std::to_string(e.second)});
+      sum += e.first;
+    }
+    std::fprintf(stderr, "kokkos_profile: %.3f s in kernels; the longest:\n", sum);
+    for (const auto& [t, name] : largest(k, 30)) std::fprintf(stderr, "kokkos_profile: %9.3f s  %s\n", t, name.substr(0, 120).c_str());
+    std::vector<std::pair<long long, std::string>> m;
+    for (const auto& [name, b] : at_peak)
+      if (b > 0) m.push_back({b, name.empty() ? "(no label)" : name});
+    std::fprintf(stderr, "kokkos_profile: %.1f MB of Kokkos allocations at their peak; the largest:\n", peak / 1e6);
+    for (const auto& [b, name] : largest(m, 25)) std::fprintf(stderr, "kokkos_profile: %9.1f MB  %s\n", b / 1e6, name.c_str());
+  }
+};
+Profile profile;
+
+void begin(const char* name, uint64_t* id) {
+  *id = profile.next_id++;
+  profile.open[*id] = {name, Clock::now()};
+}
+void end(uint64_t id) {
+  const auto it = profile.open.find(id);
+  if (it == profile.open.end()) return;
+  auto& e = profile.kernel[it->second.first];
+  e.first += std::chrono::duration<double>(Clock::now() - it->second.second).count();
+  ++e.second;
+  profile.open.erase(it);
+}
+}  // namespace
+
+struct SpaceHandle {
+  char name[64];
+};
+
+extern "C" {
+void kokkosp_init_library(int, uint64_t, uint32_t, void*) {}
+void kokkosp_finalize_library() {}
+void kokkosp_begin_parallel_for(const char* name, uint32_t, uint64_t* id) {
+  begin(name, id);
+}
+void kokkosp_end_parallel_for(uint64_t id) {
+  end(id);
+}
+void kokkosp_begin_parallel_reduce(const char* name, uint32_t, uint64_t* id) {
+  begin(name, id);
+}
+void kokkosp_end_parallel_reduce(uint64_t id) {
+  end(id);
+}
+void kokkosp_begin_parallel_scan(const char* name, uint32_t, uint64_t* id) {
+  begin(name, id);
+}
+void kokkosp_end_parallel_scan(uint64_t id) {
+  end(id);
+}
+void kokkosp_allocate_data(SpaceHandle, const char* label, const void* ptr, uint64_t size) {
+  const std::string name(label);
+  if (name.rfind("Isph::Stream", 0) == 0) return;
+  profile.live[name] += static_cast<long long>(size);
+  profile.ptr[ptr] = {name, static_cast<long long>(size)};
+  profile.total += static_cast<long long>(size);
+  if (profile.total > profile.peak) {
+    profile.peak = profile.total;
+    profile.at_peak = profile.live;
+  }
+}
+void kokkosp_deallocate_data(SpaceHandle, const char*, const void* ptr, uint64_t) {
+  const auto it = profile.ptr.find(ptr);
+  if (it == profile.ptr.end()) return;
+  profile.live[it->second.first] -= it->second.second;
+  profile.total -= it->second.second;
+  profile.ptr.erase(it);
+}
+}
