@@ -172,6 +172,10 @@ SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterL
   if (s.type == PreconditionerType::Chebyshev) {  // MueLu's one level is its "coarse" solver: a Chebyshev smoother
     s.muelu.set("max levels", 1);
     s.muelu.set("coarse: type", std::string("CHEBYSHEV"));
+    // its largest eigenvalue from 3 power iterations unless the deck says otherwise: Ifpack2's 10
+    // cost more than the solve (bench_3d, 216k: setup/solve 0.56 -> 0.20, same iterations)
+    Teuchos::ParameterList& coarse = s.muelu.sublist("coarse: params");
+    if (!coarse.isParameter("chebyshev: eigenvalue max iterations")) coarse.set("chebyshev: eigenvalue max iterations", 3);
   }
   return s;
 }
