@@ -45,7 +45,7 @@ Teuchos::ParameterList solverDefaults(const std::string& solver, int krylov_bloc
   p.sublist("preconditioner")
       .set("reuse", std::string("refresh"),
            "between neighbour rebuilds (a new pattern every step, the same maps): keep (the hierarchy of the rebuild step), refresh (MueLu "
-           "reuse: type RAP or tP on the new matrix) or rebuild");
+           "reuse: type RAP on the new matrix) or rebuild");
   Teuchos::ParameterList& b = p.sublist("Belos");
   b.set("Convergence Tolerance", 1e-10);
   b.set("Maximum Iterations", 500);

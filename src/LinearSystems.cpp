@@ -164,10 +164,10 @@ SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterL
   s.muelu = p.sublist("MueLu");
   if (s.reuse == PreconditionerReuse::Refresh) {  // the fine pattern changes every step: nothing symbolic of it may be kept
     const std::string t = s.muelu.get<std::string>("reuse: type", "RAP");
-    if (t != "RAP" && t != "tP")
+    if (t != "RAP")  // tP keeps the prolongator's pattern and fails on the next step's graph (measured)
       throw std::invalid_argument("solver." + name + ".MueLu.reuse: type is '" + t +
-                                  "': with preconditioner.reuse refresh it must be RAP (coarse levels kept, fine smoother on the new matrix) or tP "
-                                  "(aggregates kept), since the pattern changes every step");
+                                  "': with preconditioner.reuse refresh it must be RAP (coarse levels kept, fine smoother on the new matrix), since "
+                                  "the pattern changes every step");
   }
   if (s.type == PreconditionerType::Chebyshev) {  // MueLu's one level is its "coarse" solver: a Chebyshev smoother
     s.muelu.set("max levels", 1);
