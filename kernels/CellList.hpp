@@ -7,6 +7,7 @@
 /// volumes around a point in 3D instead of 27, and a row of cells along x is one contiguous
 /// range of the cell-ordered points.
 #include "Types.hpp"
+#include <string>
 
 namespace Isph {
 
@@ -34,23 +35,54 @@ template <int Dim> struct CellGrid {
 
 template <int Dim, class MemSpace> struct CellList {
   CellGrid<Dim> grid;
-  Kokkos::View<int*, MemSpace> cell_offset;  ///< numCells + 1
-  Kokkos::View<int*, MemSpace> cell_points;  ///< point indices, grouped by cell
+  Kokkos::View<int*, MemSpace> cell_offset;  ///< numCells + 1 (storage may be longer)
+  Kokkos::View<int*, MemSpace> cell_points;  ///< point indices, grouped by cell, ascending within a cell
   PointView<Dim, MemSpace> cell_x;           ///< the points' positions in that order
+  Kokkos::View<int*, MemSpace> cell_of;      ///< scratch: each point's cell
+  Kokkos::View<int*, MemSpace> cursor;       ///< scratch: per cell, the next free slot
 };
 
 namespace Detail {
-template <int Dim> struct BoundsReducer { double lo[Dim], hi[Dim]; };
+/// v with at least `size` entries: kept if long enough, else a new one with a sixteenth to spare
+/// (so that storage kept from call to call settles and stops allocating).
+template <class View> void ensureLength(View& v, const char* label, size_t size) {
+  if (v.extent(0) < size) v = View(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)), size + size / 16);
+}
+
+/// The grid: cells at least cutoff / cells_per_cutoff wide over [lo, hi], coarsened if the set
+/// is so sparse that cells would outnumber the points.
+template <int Dim> CellGrid<Dim> cellGrid(const double* lo, const double* hi, int n, double cutoff, int cells_per_cutoff) {
+  CellGrid<Dim> g;
+  // cells a little wider than the cutoff, so that rounding in the binning cannot split a pair
+  // across non-adjacent cells
+  double size = cutoff / cells_per_cutoff * (1.0 + 1e-9);
+  g.reach = cells_per_cutoff;
+  for (;;) {
+    long long cells = 1;
+    for (int d = 0; d < Dim; ++d) {
+      const double extent = hi[d] - lo[d];
+      g.n[d] = extent > size ? static_cast<int>(extent / size) : 1;
+      cells *= g.n[d];
+    }
+    if (cells <= 8LL * n + 64) break;
+    size *= 2.0;
+  }
+  for (int d = 0; d < Dim; ++d) {
+    g.lo[d] = lo[d];
+    const double extent = hi[d] - lo[d];
+    g.inv_size[d] = g.n[d] > 1 ? g.n[d] / extent : 0.0;
+  }
+  return g;
+}
 }  // namespace Detail
 
-/// Builds the cell list of the first n points of x.
+/// Bins the first n points of x into `list`, reusing its storage (allocating only when the
+/// points or cells outgrow it). Deterministic: the points of a cell are in ascending order
+/// whatever the thread count.
 template <class ExecSpace, int Dim>
-CellList<Dim, typename ExecSpace::memory_space> buildCellList(const ExecSpace& space, const ConstPointView<Dim, typename ExecSpace::memory_space>& x, int n,
-                                                              double cutoff, int cells_per_cutoff = 2) {
-  using Mem = typename ExecSpace::memory_space;
+void binPoints(const ExecSpace& space, const ConstPointView<Dim, typename ExecSpace::memory_space>& x, int n, double cutoff,
+               CellList<Dim, typename ExecSpace::memory_space>& list, int cells_per_cutoff = 2) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
-  CellList<Dim, Mem> list;
-  CellGrid<Dim>& g = list.grid;
   // bounding box, one min and one max reduction per direction (deterministic)
   double lo[Dim], hi[Dim];
   for (int d = 0; d < Dim; ++d) {
@@ -70,32 +102,21 @@ CellList<Dim, typename ExecSpace::memory_space> buildCellList(const ExecSpace& s
         },
         Kokkos::Max<double>(hi[d]));
   }
-  // cells a little wider than the cutoff, so that rounding in the binning cannot split a pair
-  // across non-adjacent cells; coarsen if the set is so sparse that cells would outnumber points
-  double size = cutoff / cells_per_cutoff * (1.0 + 1e-9);
-  g.reach = cells_per_cutoff;
-  for (;;) {
-    long long cells = 1;
-    for (int d = 0; d < Dim; ++d) {
-      const double extent = hi[d] - lo[d];
-      g.n[d] = extent > size ? static_cast<int>(extent / size) : 1;
-      cells *= g.n[d];
-    }
-    if (cells <= 8LL * n + 64) break;
-    size *= 2.0;
-  }
-  for (int d = 0; d < Dim; ++d) {
-    g.lo[d] = lo[d];
-    const double extent = hi[d] - lo[d];
-    g.inv_size[d] = g.n[d] > 1 ? g.n[d] / extent : 0.0;
-  }
-  const int ncell = g.numCells();
-  list.cell_offset = Kokkos::View<int*, Mem>(Kokkos::view_alloc(space, "Isph::CellList::offset"), ncell + 1);
-  list.cell_points = Kokkos::View<int*, Mem>(Kokkos::view_alloc(space, Kokkos::WithoutInitializing, "Isph::CellList::points"), n);
-  Kokkos::View<int*, Mem> cell_of(Kokkos::view_alloc(space, Kokkos::WithoutInitializing, "Isph::CellList::cellOf"), n);
-  auto offset = list.cell_offset;
-  auto points = list.cell_points;
-  const CellGrid<Dim> grid = g;
+  list.grid = Detail::cellGrid<Dim>(lo, hi, n, cutoff, cells_per_cutoff);
+  const CellGrid<Dim> grid = list.grid;
+  const int ncell = grid.numCells();
+  Detail::ensureLength(list.cell_offset, "Isph::CellList::offset", ncell + 1);
+  Detail::ensureLength(list.cursor, "Isph::CellList::cursor", ncell);
+  Detail::ensureLength(list.cell_points, "Isph::CellList::points", n);
+  Detail::ensureLength(list.cell_of, "Isph::CellList::cellOf", n);
+  if (list.cell_x.extent(0) < static_cast<size_t>(n))
+    list.cell_x = PointView<Dim, typename ExecSpace::memory_space>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::CellList::x"), n + n / 16);
+  const auto offset = list.cell_offset;
+  const auto cursor = list.cursor;
+  const auto points = list.cell_points;
+  const auto cell_of = list.cell_of;
+  Kokkos::parallel_for(
+      "Isph::CellList::clear", Policy(space, 0, ncell + 1), KOKKOS_LAMBDA(int k) { offset(k) = 0; });
   Kokkos::parallel_for(
       "Isph::CellList::bin", Policy(space, 0, n), KOKKOS_LAMBDA(int i) {
         int c[Dim];
@@ -107,21 +128,36 @@ CellList<Dim, typename ExecSpace::memory_space> buildCellList(const ExecSpace& s
   Kokkos::parallel_scan(
       "Isph::CellList::scan", Policy(space, 0, ncell + 1), KOKKOS_LAMBDA(int k, int& sum, bool final) {
         const int c = k < ncell ? offset(k) : 0;
-        if (final) offset(k) = sum;
+        if (final) {
+          offset(k) = sum;
+          if (k < ncell) cursor(k) = sum;
+        }
         sum += c;
       });
-  Kokkos::View<int*, Mem> fill(Kokkos::view_alloc(space, "Isph::CellList::fillCount"), ncell);
   Kokkos::parallel_for(
-      "Isph::CellList::fill", Policy(space, 0, n), KOKKOS_LAMBDA(int i) {
-        const int k = cell_of(i);
-        points(offset(k) + Kokkos::atomic_fetch_add(&fill(k), 1)) = i;
+      "Isph::CellList::fill", Policy(space, 0, n), KOKKOS_LAMBDA(int i) { points(Kokkos::atomic_fetch_add(&cursor(cell_of(i)), 1)) = i; });
+  Kokkos::parallel_for(  // a cell holds a few points: insertion sort puts them back in order
+      "Isph::CellList::order", Policy(space, 0, ncell), KOKKOS_LAMBDA(int k) {
+        for (int a = offset(k) + 1; a < offset(k + 1); ++a) {
+          const int v = points(a);
+          int b = a;
+          for (; b > offset(k) && points(b - 1) > v; --b) points(b) = points(b - 1);
+          points(b) = v;
+        }
       });
-  list.cell_x = PointView<Dim, Mem>(Kokkos::view_alloc(space, Kokkos::WithoutInitializing, "Isph::CellList::x"), n);
   const auto cx = list.cell_x;
   Kokkos::parallel_for(
       "Isph::CellList::positions", Policy(space, 0, n), KOKKOS_LAMBDA(int p) {
         for (int d = 0; d < Dim; ++d) cx(p, d) = x(points(p), d);
       });
+}
+
+/// The cell list of the first n points of x, in storage of its own.
+template <class ExecSpace, int Dim>
+CellList<Dim, typename ExecSpace::memory_space> buildCellList(const ExecSpace& space, const ConstPointView<Dim, typename ExecSpace::memory_space>& x, int n,
+                                                              double cutoff, int cells_per_cutoff = 2) {
+  CellList<Dim, typename ExecSpace::memory_space> list;
+  binPoints(space, x, n, cutoff, list, cells_per_cutoff);
   return list;
 }
 

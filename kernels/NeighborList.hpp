@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \brief Full neighbour list in CSR form: for each of the first n_rows points, every point
-/// (itself included) closer than the cutoff, rows sorted by neighbour index. size_t offsets, as
+/// (itself included) closer than the cutoff, rows sorted by neighbour index (or by a key: the
+/// matrix column). size_t offsets, as
 /// Tpetra's local graph wants them, so a row of this list is a row of the implicit matrices.
 #include "CellList.hpp"
+#include <type_traits>
 
 namespace Isph {
 
@@ -16,7 +18,8 @@ template <class MemSpace> struct NeighborList {
 
 namespace Detail {
 /// Calls f(begin, end) for each range of cell-ordered points around cell c: one range per row of
-/// cells along x (consecutive cells there are consecutive in the cell order).
+/// cells along x (consecutive cells there are consecutive in the cell order). An f that returns
+/// bool stops the visit by returning true.
 template <int Dim, class MemSpace, class F>
 KOKKOS_INLINE_FUNCTION void forStencilRanges(const CellGrid<Dim>& g, const Kokkos::View<int*, MemSpace>& offset, const int c[Dim], const F& f) {
   const int R = g.reach, side = 2 * R + 1;
@@ -34,7 +37,12 @@ KOKKOS_INLINE_FUNCTION void forStencilRanges(const CellGrid<Dim>& g, const Kokko
       code /= side;
       inside = inside && lo[d] >= 0 && lo[d] < g.n[d];
     }
-    if (inside) f(offset(g.cellIndex(lo)), offset(g.cellIndex(hi) + 1));
+    if (!inside) continue;
+    if constexpr (std::is_same_v<decltype(f(0, 0)), bool>) {
+      if (f(offset(g.cellIndex(lo)), offset(g.cellIndex(hi) + 1))) return;  // f asked to stop
+    } else {
+      f(offset(g.cellIndex(lo)), offset(g.cellIndex(hi) + 1));
+    }
   }
 }
 
@@ -95,44 +103,58 @@ template <class Key = ByValue> KOKKOS_INLINE_FUNCTION void sortRow(int* v, int n
 }
 }  // namespace Detail
 
-/// Neighbours of the first n_rows of the n points x, within `cutoff` (r^2 < cutoff^2).
-template <class ExecSpace, int Dim>
-NeighborList<typename ExecSpace::memory_space> buildNeighborList(const ExecSpace& space, const ConstPointView<Dim, typename ExecSpace::memory_space>& x,
-                                                                 int n_rows, int n, double cutoff) {
-  using Mem = typename ExecSpace::memory_space;
-  using Policy = Kokkos::RangePolicy<ExecSpace>;
-  const auto cells = buildCellList(space, x, n, cutoff);
-  const auto grid = cells.grid;
-  const auto coff = cells.cell_offset;
-  const auto cpts = cells.cell_points;
-  const auto cx = cells.cell_x;
-  const double cut2 = cutoff * cutoff;
+/// Storage of a neighbour search, kept from call to call (the step searches every time the
+/// particles move): cells, offsets and entries, allocated only when the points or pairs outgrow
+/// them.
+template <int Dim, class MemSpace> struct NeighborSearch {
+  CellList<Dim, MemSpace> cells;
+  Kokkos::View<size_t*, MemSpace> offset;  ///< n_rows + 1
+  Kokkos::View<int*, MemSpace> index;      ///< room for the pairs
+};
 
-  NeighborList<Mem> list;
-  list.n_rows = n_rows;
-  list.offset = Kokkos::View<size_t*, Mem>(Kokkos::view_alloc(space, "Isph::NeighborList::offset"), n_rows + 1);
-  auto offset = list.offset;
-  // f(p, inside) for every cell-ordered point p in the stencil of point i; the callers add and
-  // write without branching on `inside` (it is true for about a quarter of the points, at
-  // random: as a branch it was mispredicted most of the time)
-  auto visit = KOKKOS_LAMBDA(int i, auto&& f) {
+namespace Detail {
+/// f(i, p, inside) for every cell-ordered point p in the stencil of point i; the callers add and
+/// write without branching on `inside` (it is true for about a quarter of the points, at
+/// random: as a branch it was mispredicted most of the time).
+template <int Dim, class MemSpace> struct StencilVisit {
+  ConstPointView<Dim, MemSpace> x;
+  CellList<Dim, MemSpace> cells;
+  double cut2;
+  template <class F> KOKKOS_INLINE_FUNCTION void operator()(int i, const F& f) const {
     int c[Dim];
     double xi[Dim];
     for (int d = 0; d < Dim; ++d) {
       xi[d] = x(i, d);
-      c[d] = grid.cellCoord(xi[d], d);
+      c[d] = cells.grid.cellCoord(xi[d], d);
     }
-    Detail::forStencilRanges<Dim, Mem>(grid, coff, c, [&](int begin, int end) {
+    forStencilRanges<Dim, MemSpace>(cells.grid, cells.cell_offset, c, [&](int begin, int end) {
       for (int p = begin; p < end; ++p) {
         double r2 = 0.0;
         for (int d = 0; d < Dim; ++d) {
-          const double e = xi[d] - cx(p, d);
+          const double e = xi[d] - cells.cell_x(p, d);
           r2 += e * e;
         }
         f(p, r2 < cut2);
       }
     });
-  };
+  }
+};
+}  // namespace Detail
+
+/// Neighbours of the first n_rows of the n points x, within `cutoff` (r^2 < cutoff^2), into
+/// `store`'s buffers; each row sorted by key(neighbour), stably (ties in cell order, which does
+/// not depend on the thread count).
+template <class ExecSpace, int Dim, class Key = Detail::ByValue>
+NeighborList<typename ExecSpace::memory_space> findNeighbors(const ExecSpace& space, const ConstPointView<Dim, typename ExecSpace::memory_space>& x, int n_rows,
+                                                             int n, double cutoff, NeighborSearch<Dim, typename ExecSpace::memory_space>& store,
+                                                             const Key& key = {}) {
+  using Mem = typename ExecSpace::memory_space;
+  using Policy = Kokkos::RangePolicy<ExecSpace>;
+  binPoints(space, x, n, cutoff, store.cells);
+  const Detail::StencilVisit<Dim, Mem> visit{x, store.cells, cutoff * cutoff};
+  if (static_cast<int>(store.offset.extent(0)) != n_rows + 1)
+    store.offset = Kokkos::View<size_t*, Mem>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::NeighborList::offset"), n_rows + 1);
+  const auto offset = store.offset;
   Kokkos::parallel_for(
       "Isph::NeighborList::count", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) {
         size_t count = 0;
@@ -148,8 +170,9 @@ NeighborList<typename ExecSpace::memory_space> buildNeighborList(const ExecSpace
         sum += c;
       },
       total);
-  list.index = Kokkos::View<int*, Mem>(Kokkos::view_alloc(space, Kokkos::WithoutInitializing, "Isph::NeighborList::index"), total);
-  auto index = list.index;
+  Detail::ensureLength(store.index, "Isph::NeighborList::index", total);
+  const auto index = store.index;
+  const auto cpts = store.cells.cell_points;
   Kokkos::parallel_for(
       "Isph::NeighborList::fill", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) {
         const size_t last = offset(i + 1);
@@ -161,8 +184,57 @@ NeighborList<typename ExecSpace::memory_space> buildNeighborList(const ExecSpace
       });
   Kokkos::parallel_for(  // its own kernel: the sort's buffers stay out of the search's registers
       "Isph::NeighborList::sort", Policy(space, 0, n_rows),
-      KOKKOS_LAMBDA(int i) { Detail::sortRow(index.data() + offset(i), static_cast<int>(offset(i + 1) - offset(i))); });
+      KOKKOS_LAMBDA(int i) { Detail::sortRow(index.data() + offset(i), static_cast<int>(offset(i + 1) - offset(i)), key); });
+  NeighborList<Mem> list;
+  list.n_rows = n_rows;
+  list.offset = offset;
+  list.index = Kokkos::subview(index, Kokkos::make_pair(size_t(0), total));
   return list;
+}
+
+/// Neighbours of the first n_rows of the n points x, within `cutoff`, rows sorted by index, in
+/// storage of their own.
+template <class ExecSpace, int Dim>
+NeighborList<typename ExecSpace::memory_space> buildNeighborList(const ExecSpace& space, const ConstPointView<Dim, typename ExecSpace::memory_space>& x,
+                                                                 int n_rows, int n, double cutoff) {
+  NeighborSearch<Dim, typename ExecSpace::memory_space> store;
+  return findNeighbors(space, x, n_rows, n, cutoff, store);
+}
+
+/// used(k) = 1 for every point n_rows + k (k < n - n_rows) within `cutoff` of one of the first
+/// n_rows points, else 0: what a halo keeps of its candidates. The owned points are binned into
+/// `cells`' storage; each candidate stops at the first one it finds.
+template <class ExecSpace, int Dim>
+void markNeighbors(const ExecSpace& space, const ConstPointView<Dim, typename ExecSpace::memory_space>& x, int n_rows, int n, double cutoff,
+                   CellList<Dim, typename ExecSpace::memory_space>& cells, const Kokkos::View<int*, typename ExecSpace::memory_space>& used) {
+  using Mem = typename ExecSpace::memory_space;
+  binPoints(space, x, n_rows, cutoff, cells);
+  const auto grid = cells.grid;
+  const auto coff = cells.cell_offset;
+  const auto cx = cells.cell_x;
+  const double cut2 = cutoff * cutoff;
+  Kokkos::parallel_for(
+      "Isph::NeighborList::mark", Kokkos::RangePolicy<ExecSpace>(space, 0, n - n_rows), KOKKOS_LAMBDA(int k) {
+        int c[Dim];
+        double y[Dim];
+        for (int d = 0; d < Dim; ++d) {
+          y[d] = x(n_rows + k, d);
+          c[d] = grid.cellCoord(y[d], d);  // clamped: the stencil of the border cell still reaches
+        }
+        bool found = false;
+        Detail::forStencilRanges<Dim, Mem>(grid, coff, c, [&](int begin, int end) {
+          for (int p = begin; p < end && !found; ++p) {
+            double r2 = 0.0;
+            for (int d = 0; d < Dim; ++d) {
+              const double e = y[d] - cx(p, d);
+              r2 += e * e;
+            }
+            found = r2 < cut2;
+          }
+          return found;  // stops the stencil
+        });
+        used(k) = found ? 1 : 0;
+      });
 }
 
 }  // namespace Isph

@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Benchmark (not a test): neighbour search and corrected-operator throughput on perturbed
-// lattices in a periodic box (also the Verlet rows of bench_3d, support + 1.5 spacings, and the
-// per-step selection from them), min/median/max over repeats, for every execution space of
+// lattices in a periodic box (also the step's two searches with bench_3d's skin of 1.5
+// spacings: the halo's at a rebuild, support + skin, and the pairs within the support among
+// those particles, every step, in storage kept between calls), min/median/max over repeats, for every execution space of
 // this Kokkos build (thread count from OMP_NUM_THREADS). Prints a table and, with --yaml, YAML.
 //   kernels_throughput [--dim 2|3|both] [--sizes N,N,...] [--repeats R] [--tiny] [--yaml]
 #include <kernels/CorrectedGradient.hpp>
 #include <kernels/CorrectedLaplacian.hpp>
 #include <kernels/LaplacianCorrection.hpp>
 #include <kernels/Lattice.hpp>
-#include <kernels/NeighborSelect.hpp>
+#include <kernels/NeighborList.hpp>
 #include <kernels/PeriodicImages.hpp>
 #include <kernels/Volume.hpp>
 #include <kernels/WendlandC2.hpp>
@@ -76,20 +77,23 @@ template <class Space, int Dim> void bench(long long target, int repeats, std::v
     pts = appendPeriodicImages(space, ConstPointView<Dim, Mem>(x), n, box, w.radius());
     list = buildNeighborList(space, ConstPointView<Dim, Mem>(pts.x), n, n + pts.numImages(), w.radius());
   });
-  // the step's path: candidates within the support plus a skin of 1.5 spacings (bench_3d's) at
-  // a rebuild, then the pairs within the support selected from them (every step)
-  WithImages<Dim, Mem> skin_pts;
-  NeighborList<Mem> candidates;
-  const double skin_cutoff = w.radius() + 1.5 / m;
-  const Stat verlet = timeIt(repeats, [&] {
-    skin_pts = appendPeriodicImages(space, ConstPointView<Dim, Mem>(x), n, box, skin_cutoff);
-    candidates = buildNeighborList(space, ConstPointView<Dim, Mem>(skin_pts.x), n, n + skin_pts.numImages(), skin_cutoff);
-  });
-  SelectedList<Mem> store;
-  const Stat select = timeIt(repeats, [&] { selectNeighbors(space, ConstPointView<Dim, Mem>(skin_pts.x), candidates, w.radius(), store); });
+  // the step's path: a halo out to the support plus a skin of 1.5 spacings (bench_3d's), whose
+  // ghosts a rebuild marks; then, every step, the pairs within the support among those points
+  WithImages<Dim, Mem> skin_pts = appendPeriodicImages(space, ConstPointView<Dim, Mem>(x), n, box, w.radius() + 1.5 / m);
+  const int n_skin = n + skin_pts.numImages();
+  {
+    NeighborSearch<Dim, Mem> store;
+    findNeighbors(space, ConstPointView<Dim, Mem>(skin_pts.x), n, n_skin, w.radius(), store);  // storage settles
+  }
+  CellList<Dim, Mem> mark_cells;
+  Kokkos::View<int*, Mem> used("Isph::Bench::used", skin_pts.numImages() + 1);
+  const Stat halo_mark =
+      timeIt(repeats, [&] { markNeighbors(space, ConstPointView<Dim, Mem>(skin_pts.x), n, n_skin, w.radius() + 1.5 / m, mark_cells, used); });
+  NeighborSearch<Dim, Mem> store;
+  const Stat step_search = timeIt(repeats, [&] { findNeighbors(space, ConstPointView<Dim, Mem>(skin_pts.x), n, n_skin, w.radius(), store); });
   skin_pts = {};
-  candidates = {};
   store = {};
+  mark_cells = {};
   const int total = n + pts.numImages();
   Neighborhood<Dim, Mem> nb(pts.x, list);
   ScalarView<Mem> V("Isph::Bench::V", total), f("Isph::Bench::f", total), lap("Isph::Bench::lap", n), coeff("Isph::Bench::a", list.numPairs());
@@ -114,8 +118,8 @@ template <class Space, int Dim> void bench(long long target, int repeats, std::v
   const int threads = Space().concurrency();
   const std::string name = Space::name();
   for (auto& [phase, t] : std::vector<std::pair<std::string, Stat>>{{"neighbor_search", search},
-                                                                    {"verlet_search", verlet},
-                                                                    {"verlet_select", select},
+                                                                    {"halo_mark", halo_mark},
+                                                                    {"step_search", step_search},
                                                                     {"correction_tensors", correction},
                                                                     {"gradient", gradient},
                                                                     {"laplacian", laplacian},

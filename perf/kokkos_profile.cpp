@@ -24,6 +24,8 @@ struct Profile {
   std::unordered_map<uint64_t, std::pair<std::string, Clock::time_point>> open;
   std::map<std::string, std::pair<double, long>> kernel;  // seconds and calls by label
   uint64_t next_id = 1;
+  std::vector<std::string> regions;     // the open profiling regions (isph's phases)
+  std::string last_kernel, peak_where;  // the last kernel begun; where the peak was
 
   template <class T> static std::vector<std::pair<T, std::string>> largest(const std::vector<std::pair<T, std::string>>& v, size_t count) {
     auto s = v;
@@ -43,7 +45,7 @@ struct Profile {
     std::vector<std::pair<long long, std::string>> m;
     for (const auto& [name, b] : at_peak)
       if (b > 0) m.push_back({b, name.empty() ? "(no label)" : name});
-    std::fprintf(stderr, "kokkos_profile: %.1f MB of Kokkos allocations at their peak; the largest:\n", peak / 1e6);
+    std::fprintf(stderr, "kokkos_profile: %.1f MB of Kokkos allocations at their peak (%s); the largest:\n", peak / 1e6, peak_where.c_str());
     for (const auto& [b, name] : largest(m, 25)) std::fprintf(stderr, "kokkos_profile: %9.1f MB  %s\n", b / 1e6, name.c_str());
   }
 };
@@ -51,6 +53,7 @@ Profile profile;
 
 void begin(const char* name, uint64_t* id) {
   *id = profile.next_id++;
+  profile.last_kernel = name;
   profile.open[*id] = {name, Clock::now()};
 }
 void end(uint64_t id) {
@@ -88,6 +91,12 @@ void kokkosp_begin_parallel_scan(const char* name, uint32_t, uint64_t* id) {
 void kokkosp_end_parallel_scan(uint64_t id) {
   end(id);
 }
+void kokkosp_push_profile_region(const char* name) {
+  profile.regions.emplace_back(name);
+}
+void kokkosp_pop_profile_region() {
+  if (!profile.regions.empty()) profile.regions.pop_back();
+}
 void kokkosp_allocate_data(SpaceHandle, const char* label, const void* ptr, uint64_t size) {
   const std::string name(label);
   if (name.rfind("Isph::Stream", 0) == 0) return;
@@ -97,6 +106,9 @@ void kokkosp_allocate_data(SpaceHandle, const char* label, const void* ptr, uint
   if (profile.total > profile.peak) {
     profile.peak = profile.total;
     profile.at_peak = profile.live;
+    profile.peak_where = "in ";
+    for (const auto& r : profile.regions) profile.peak_where += r + " > ";
+    profile.peak_where += "allocating " + name + ", after kernel " + profile.last_kernel;
   }
 }
 void kokkosp_deallocate_data(SpaceHandle, const char*, const void* ptr, uint64_t) {

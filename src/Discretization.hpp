@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-/// \brief The corrected-SPH discretization of a distributed particle set: halo and candidate
-/// (Verlet) list within the support plus skin, rebuilt when particles have moved too far, with
-/// the matrix columns of its particles; the pairs within the support selected from it at the
-/// current positions (select(), every step); volumes and correction tensors (refreshed every
-/// step), and the operators on top of them. With walls, the operators' rows are the fluid
+/// \brief The corrected-SPH discretization of a distributed particle set: the halo (every
+/// particle within the support plus skin), rebuilt when particles have moved too far, with the
+/// matrix columns of its particles; the pairs within the support found among owned and ghost
+/// particles at the current positions (select(), every step: a cell search in storage kept from
+/// step to step, rows ordered by column); volumes and correction tensors (refreshed every step),
+/// and the operators on top of them. With walls, the operators' rows are the fluid
 /// particles (owned fluid first), wall particles keep their lattice volumes, and each fluid
 /// particle gets its distance to the wall for the mirror (kernels/WallMirror.hpp).
 #include "Halo.hpp"
@@ -17,7 +18,6 @@
 #include <kernels/GradientCorrection.hpp>
 #include <kernels/LaplacianCorrection.hpp>
 #include <kernels/MirroredVelocityGradient.hpp>
-#include <kernels/NeighborSelect.hpp>
 #include <kernels/Volume.hpp>
 #include <kernels/WallDistance.hpp>
 #include <kernels/WallRows.hpp>
@@ -42,14 +42,13 @@ public:
     Kokkos::deep_copy(fraction_, host);
   }
 
-  /// New ghosts, candidate list ordered by matrix column, and (unless `select_now` is false:
-  /// select() then comes later) the pairs within the support at the current positions
-  /// (collective); refresh() must follow.
+  /// New ghosts and their matrix columns, and (unless `select_now` is false: select() then comes
+  /// later) the pairs within the support at the current positions (collective); refresh() must
+  /// follow.
   void rebuild(Particles<Dim>& P, bool select_now = true) {
-    release();  // the old lists go before the new ones are built: one candidate list at a time
-    candidates_ = halo_.build(P, cutoff());
+    release();
+    halo_.build(P, cutoff());
     columns_ = matrixColumns(P, halo_.rank());
-    orderByColumn(candidates_, columns_);
     n_fluid_ = P.n_owned;
     if (walls_) {
       const auto kind = P.kind;
@@ -68,16 +67,16 @@ public:
       B_ = PointView<Dim, MemSpace>("Isph::Discretization::B", P.n_owned);
     }
   }
-  /// Lets go of the lists (until the next rebuild).
+  /// Lets go of the list and columns (until the next rebuild).
   void release() {
     nb_ = fluid_ = Neighborhood<Dim, MemSpace>();
-    list_ = candidates_ = NeighborList<MemSpace>();
+    list_ = NeighborList<MemSpace>();
     columns_ = MatrixColumns();
   }
-  /// The candidates within the kernel support at the current positions (ghosts' included):
-  /// the pairs every operator and matrix row walks.
+  /// The pairs within the kernel support at the current positions (ghosts' included), each row
+  /// ordered by matrix column: the pairs every operator and matrix row walks.
   void select(const Particles<Dim>& P) {
-    list_ = selectNeighbors(ExecSpace(), ConstPointView<Dim, MemSpace>(P.x), candidates_, w_.radius(), selected_);
+    list_ = findNeighbors(ExecSpace(), ConstPointView<Dim, MemSpace>(P.x), P.n_owned, P.size(), w_.radius(), search_, ColumnKey{columns_.col});
     nb_ = Neighborhood<Dim, MemSpace>(ConstPointView<Dim, MemSpace>(P.x), list_);
     fluid_ = nb_;
     fluid_.n_rows = n_fluid_;
@@ -99,8 +98,6 @@ public:
   const Halo<Dim>& halo() const { return halo_; }
   /// The pairs within the support (select()), ordered by matrix column within rows.
   const NeighborList<MemSpace>& neighbors() const { return list_; }
-  /// The pairs within support plus skin at the last rebuild.
-  const NeighborList<MemSpace>& candidates() const { return candidates_; }
   /// The matrix column of every particle (owned and ghost), from the last rebuild.
   const MatrixColumns& columns() const { return columns_; }
   /// Every owned row (fluid and wall).
@@ -171,8 +168,8 @@ private:
   WallDistanceMethod method_ = WallDistanceMethod::Normals;
   WallMirror mirror_{0.0};
   Kokkos::View<double*, MemSpace> fraction_;
-  NeighborList<MemSpace> candidates_, list_;
-  SelectedList<MemSpace> selected_;
+  NeighborList<MemSpace> list_;
+  NeighborSearch<Dim, MemSpace> search_;
   MatrixColumns columns_;
   Neighborhood<Dim, MemSpace> nb_, fluid_;
   TensorView<Dim, MemSpace> G_, L_;

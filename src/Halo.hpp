@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \brief Ghost (halo) particles: every particle of any rank, periodic images included, within
-/// the cutoff of an owned particle, and no others. Built together with the owned rows'
-/// neighbour list (which decides what is needed); refreshed by update() with no allocation.
+/// the cutoff of an owned particle, and no others (a search over the candidates decides what is
+/// needed); refreshed by update() with no allocation.
 ///
 /// Ghosts follow the owned particles in (owner rank, global id, image) order, so the solver can
 /// build an Aztec-ordered column map from owner and gid without a directory lookup. A periodic
@@ -24,9 +24,9 @@ public:
     MPI_Comm_size(comm, &nranks_);
   }
 
-  /// Collective. Replaces P's ghosts and returns the neighbour list of the owned particles over
-  /// owned + ghosts (cutoff = kernel support + skin).
-  NeighborList<MemSpace> build(Particles<Dim>& P, double cutoff);
+  /// Collective. Replaces P's ghosts: every particle image within `cutoff` (kernel support +
+  /// skin) of an owned particle.
+  void build(Particles<Dim>& P, double cutoff);
 
   /// Owned values to ghosts, for a field with one value per particle.
   void update(const ScalarView<MemSpace>& f) const;
@@ -57,7 +57,7 @@ private:
 
 // ---------------------------------------------------------------------------------------------
 
-template <int Dim> NeighborList<MemSpace> Halo<Dim>::build(Particles<Dim>& P, double cutoff) {
+template <int Dim> void Halo<Dim>::build(Particles<Dim>& P, double cutoff) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   const ExecSpace space;
   const int n = P.n_owned;
@@ -162,16 +162,11 @@ template <int Dim> NeighborList<MemSpace> Halo<Dim>::build(Particles<Dim>& P, do
         });
   }
 
-  // 4. the neighbour list decides which candidates are needed; tell their senders
-  NeighborList<MemSpace> list = buildNeighborList(space, ConstPointView<Dim, MemSpace>(P.x), n, n + m, cutoff);
+  // 4. a search decides which candidates are needed; tell their senders
   Kokkos::View<int*, MemSpace> used("Isph::Halo::used", m + 1);
   {
-    const auto index = list.index;
-    Kokkos::parallel_for(
-        "Isph::Halo::markUsed", Policy(0, static_cast<int>(list.numPairs())), KOKKOS_LAMBDA(int k) {
-          const int j = index(k);
-          if (j >= n) Kokkos::atomic_increment(&used(j - n));
-        });
+    CellList<Dim, MemSpace> cells;
+    markNeighbors(space, ConstPointView<Dim, MemSpace>(P.x), n, n + m, cutoff, cells, used);
   }
   Kokkos::View<int*, MemSpace> keep(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Halo::keep"), total_send);
   Kokkos::fence();
@@ -210,12 +205,6 @@ template <int Dim> NeighborList<MemSpace> Halo<Dim>::build(Particles<Dim>& P, do
           owner(n + k) = tmp_owner(k);
           shift(k) = tmp(k).shift;
         });
-    const auto index = list.index;
-    Kokkos::parallel_for(
-        "Isph::Halo::remap", Policy(0, static_cast<int>(list.numPairs())), KOKKOS_LAMBDA(int k) {
-          const int j = index(k);
-          if (j >= n) index(k) = n + new_pos(j - n);
-        });
   }
   // the sender keeps what its receivers used, per destination
   auto keep_host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), keep);
@@ -253,7 +242,6 @@ template <int Dim> NeighborList<MemSpace> Halo<Dim>::build(Particles<Dim>& P, do
   send_buf_ = Kokkos::View<double*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Halo::sendBuf"), std::size_t(Dim) * total_kept);
   recv_buf_ = Kokkos::View<double*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Halo::recvBuf"), std::size_t(Dim) * kept);
   Kokkos::fence();
-  return list;
 }
 
 template <int Dim> void Halo<Dim>::update(const PointView<Dim, MemSpace>& f, bool is_position) const {

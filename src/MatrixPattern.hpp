@@ -5,9 +5,9 @@
 /// order (owned particles, then remote ghosts by owner and global id; a periodic image of an
 /// owned particle is that particle's column), which fixes the Tpetra maps and Import until the
 /// next rebuild. Rows (every step, from the pairs within the kernel support): the neighbour
-/// list's entries mapped to their columns. The candidate list is ordered by column once per
-/// rebuild (orderByColumn), so every selected list is too: entry k of the neighbour list is
-/// entry k of the matrix, with no permutation to store or apply. Kokkos only: the Tpetra side
+/// list's entries mapped to their columns. The search sorts each row by column (ColumnKey), so
+/// entry k of the neighbour list is entry k of the matrix, with no permutation to store or
+/// apply. Kokkos only: the Tpetra side
 /// (LinearSystems) wraps these Views without copying them.
 #include "Particles.hpp"
 #include <kernels/NeighborList.hpp>
@@ -98,17 +98,11 @@ template <int Dim> MatrixColumns matrixColumns(const Particles<Dim>& P, int my_r
   return mc;
 }
 
-/// Sorts each row of `list` by column, stably (rows sorted by index stay so among the
-/// periodic images of one particle, whose columns are equal).
-inline void orderByColumn(const NeighborList<MemSpace>& list, const MatrixColumns& columns) {
-  const auto offset = list.offset;
-  const auto index = list.index;
-  const auto col = columns.col;
-  Kokkos::parallel_for(
-      "Isph::MatrixPattern::orderByColumn", Kokkos::RangePolicy<ExecSpace>(0, list.n_rows),
-      KOKKOS_LAMBDA(int i) { Detail::sortRow(index.data() + offset(i), static_cast<int>(offset(i + 1) - offset(i)), [&](int j) { return col(j); }); });
-  Kokkos::fence();
-}
+/// The sort key of a neighbour-list row that orders it by matrix column.
+struct ColumnKey {
+  Kokkos::View<int*, MemSpace> col;
+  KOKKOS_INLINE_FUNCTION int operator()(int j) const { return col(j); }
+};
 
 /// The rows of the matrices for a (column-ordered) neighbour list: entry k is the list's entry k.
 /// Writes into `mp`'s buffers, grown (by a sixteenth) only when the list outgrows them, or new

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \brief Named, ordered phase timers (fenced, so device work is counted where it is launched),
-/// reduced over ranks to min/mean/max for the report.
+/// reduced over ranks to min/mean/max for the report. Each timed phase is also a Kokkos
+/// profiling region "Isph::phase::<name>", so Kokkos Tools (perf/kokkos_profile.cpp, the
+/// space-time stack, nsys) attribute kernels and allocations to the step's phases.
 #include <Kokkos_Core.hpp>
 #include <mpi.h>
 #include <stdexcept>
@@ -12,14 +14,17 @@ namespace Isph {
 
 class PhaseTimer {
 public:
-  explicit PhaseTimer(std::vector<std::string> phases) : names_(std::move(phases)), seconds_(names_.size(), 0.0) {}
+  explicit PhaseTimer(std::vector<std::string> phases) : names_(std::move(phases)), seconds_(names_.size(), 0.0) {
+    for (const auto& n : names_) regions_.push_back("Isph::phase::" + n);
+  }
 
   class Scope {
   public:
-    Scope(PhaseTimer& t, std::size_t k) : t_(t), k_(k), start_(MPI_Wtime()) {}
+    Scope(PhaseTimer& t, std::size_t k) : t_(t), k_(k), start_(MPI_Wtime()) { Kokkos::Profiling::pushRegion(t_.regions_[k_]); }
     ~Scope() {
       Kokkos::fence();
       t_.seconds_[k_] += MPI_Wtime() - start_;
+      Kokkos::Profiling::popRegion();
     }
     Scope(const Scope&) = delete;
     Scope& operator=(const Scope&) = delete;
@@ -67,7 +72,7 @@ private:
       if (names_[k] == phase) return k;
     throw std::logic_error("PhaseTimer: no phase named " + phase);
   }
-  std::vector<std::string> names_;
+  std::vector<std::string> names_, regions_;
   std::vector<double> seconds_;
 };
 

@@ -75,13 +75,14 @@ public:
       auto t = timer_.time("halo");
       disc_.halo().update(P_.x, true);
     }
-    // 1b. the pairs within the support at the midpoint, from the candidates: the pattern of
-    //     every operator and both matrices (fixed particles: once)
+    // 1b. the pairs within the support at the midpoint, among owned and ghost particles: the
+    //     pattern of every operator and both matrices (fixed particles: once)
     const bool geometry_moved = mode_.lagrangian() || !geometry_current_;
     if (geometry_moved) {
       auto t = timer_.time("neighbors");
       selectPairs();
     }
+    if (failed()) return;
     // 2. volumes, correction tensors and the Laplacian's rows at the current positions; fixed
     //    particles (Eulerian form) keep those of their first step and only restore the rows
     {
@@ -229,7 +230,7 @@ private:
       ns.pin_row = localIndexOf(ExecSpace(), n, P_.gid, GO(0));
     }
     sys_.setColumns(disc_.columns(), w_.coords, ns);
-    fail("neighbors", neighborCheck(comm_, disc_.candidates(), n, box_, disc_.cutoff(), s_.neighbor_factor));
+    check_neighbors_ = true;
     max_displacement_ = 0.0;
     geometry_current_ = false;
   }
@@ -237,6 +238,8 @@ private:
   /// The pairs within the support at the current positions, and the matrices' pattern on them.
   void selectPairs() {
     disc_.select(P_);
+    if (check_neighbors_) fail("neighbors", neighborCheck(comm_, disc_.neighbors(), P_.n_owned, box_, disc_.kernel().radius(), s_.neighbor_factor));
+    check_neighbors_ = false;
     fillMatrixPattern(disc_.columns(), disc_.neighbors(), pattern_, sys_.holdsPattern());
     sys_.setPattern(pattern_);
     w_.reservePairs(disc_.neighbors().numPairs(), mode_);
@@ -391,6 +394,7 @@ private:
   double time_ = 0.0, max_displacement_ = 0.0, divergence_ = 0.0, max_speed_ = 0.0, skin_ = 0.0;
   int steps_ = 0, last_poisson_iterations_ = 0;
   bool force_rebuild_ = true, step_started_ = false, step_completed_ = false;
+  bool check_neighbors_ = false;   ///< the first selection after a rebuild checks for clustering
   bool geometry_current_ = false;  ///< volumes, corrections and pressure rows are those of the current positions
   SolverCounts counts_;
   std::string failure_;

@@ -189,3 +189,77 @@ TYPED_TEST(NeighborListTest, RowSortAgainstStdSort) {
     for (size_t k = offset[r]; k < offset[r + 1]; ++k) ASSERT_EQ(got(k), want[k - offset[r]]) << "row " << r << " entry " << k - offset[r];
   }
 }
+
+TYPED_TEST(NeighborListTest, SearchInKeptStorageFollowsMovingPoints) {
+  // the step's search: the same storage every call, the points moved in between (more pairs,
+  // then fewer); each result equals brute force, rows ordered by a key (here: reversed index,
+  // as the step orders by matrix column), and once the storage has settled it is not replaced
+  using Space = TypeParam;
+  using Mem = typename Space::memory_space;
+  struct Reversed {
+    int n;
+    KOKKOS_INLINE_FUNCTION int operator()(int j) const { return n - 1 - j; }
+  };
+  NeighborSearch<3, Mem> store;
+  const int n = 900, rows = 600;
+  const int* storage = nullptr;
+  for (int call = 0; call < 4; ++call) {
+    const double hi = call == 1 ? 0.8 : 1.0;  // call 1: denser, so the pairs outgrow the storage
+    auto x = fromHost<3, Space>(randomPoints<3>(n, 0.0, hi, 20 + call));
+    const auto list = findNeighbors(Space(), ConstPointView<3, Mem>(x), rows, n, 0.2, store, Reversed{n});
+    Rows got = toRows(list);
+    for (auto& r : got) {
+      for (size_t k = 1; k < r.size(); ++k) ASSERT_GT(r[k - 1], r[k]) << "call " << call << ": a row not in key order";
+      std::reverse(r.begin(), r.end());
+    }
+    const Rows want = bruteForce<3>(IsphTest::toHost(x), rows, n, 0.2);
+    for (int i = 0; i < rows; ++i) ASSERT_EQ(got[i], want[i]) << "call " << call << ", row " << i;
+    if (call == 3) EXPECT_EQ(store.index.data(), storage) << "the storage was replaced although the pairs fit";
+    storage = store.index.data();
+  }
+}
+
+TYPED_TEST(NeighborListTest, CellsHoldTheirPointsInOrder) {
+  // deterministic whatever the thread count: the binning's atomics scatter the points of a
+  // cell, the cell list puts them back in ascending order
+  using Mem = typename TypeParam::memory_space;
+  auto x = fromHost<3, TypeParam>(randomPoints<3>(5000, 0.0, 1.0, 31));
+  const auto cells = buildCellList(TypeParam(), ConstPointView<3, Mem>(x), 5000, 0.3);
+  const auto off = IsphTest::toHost(cells.cell_offset);
+  const auto pts = IsphTest::toHost(cells.cell_points);
+  std::vector<int> seen(5000, 0);
+  for (int c = 0; c < cells.grid.numCells(); ++c)
+    for (int k = off(c); k < off(c + 1); ++k) {
+      if (k > off(c)) ASSERT_LT(pts(k - 1), pts(k)) << "cell " << c;
+      ++seen[pts(k)];
+    }
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), 5000) << "every point in exactly one cell";
+}
+
+TYPED_TEST(NeighborListTest, HaloMarksExactlyTheCandidatesNearAnOwnedPoint) {
+  // owned points in a unit cube, candidates around and beyond it (some far outside the owned
+  // points' grid, whose cells clamp to its border): marked iff within the cutoff of an owned one
+  using Mem = typename TypeParam::memory_space;
+  auto p = randomPoints<3>(700, 0.0, 1.0, 40);
+  const auto q = randomPoints<3>(1300, -0.6, 1.6, 41);
+  p.insert(p.end(), q.begin(), q.end());
+  auto x = fromHost<3, TypeParam>(p);
+  Kokkos::View<int*, Mem> used("Isph::Test::used", 1300);
+  CellList<3, Mem> cells;
+  markNeighbors(TypeParam(), ConstPointView<3, Mem>(x), 700, 2000, 0.15, cells, used);
+  const auto got = IsphTest::toHost(used);
+  const auto hx = IsphTest::toHost(x);
+  int marked = 0;
+  for (int k = 0; k < 1300; ++k) {
+    bool near = false;
+    for (int i = 0; i < 700 && !near; ++i) {
+      double r2 = 0.0;
+      for (int d = 0; d < 3; ++d) r2 += (hx(700 + k, d) - hx(i, d)) * (hx(700 + k, d) - hx(i, d));
+      near = r2 < 0.15 * 0.15;
+    }
+    ASSERT_EQ(got(k), near ? 1 : 0) << "candidate " << k;
+    marked += near;
+  }
+  EXPECT_GT(marked, 100);
+  EXPECT_LT(marked, 1200);
+}

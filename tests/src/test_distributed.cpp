@@ -122,7 +122,7 @@ template <int Dim> void checkHalo(const Box<Dim>& box, const Kokkos::Array<int, 
   auto P = IsphTest::partitionedLattice<Dim>(world(), box, m, 0.4);
   const auto all = gatherOwned(P);
   Halo<Dim> halo(world(), box);
-  const auto list = halo.build(P, cutoff);
+  halo.build(P, cutoff);
   const auto need = requiredGhosts(box, all, P, cutoff);
   std::map<GO, int> owner_of;
   std::map<GO, std::vector<double>> x_of;
@@ -163,7 +163,6 @@ template <int Dim> void checkHalo(const Box<Dim>& box, const Kokkos::Array<int, 
   auto hu = host(P.u);
   for (int i = P.n_owned; i < P.size(); ++i)
     for (int d = 0; d < Dim; ++d) ASSERT_EQ(hu(i, d), IsphTest::tagU(gid(i), d));
-  (void)list;
 }
 
 /// Operators on the distributed set, and the same on one rank (MPI_COMM_SELF, all particles).

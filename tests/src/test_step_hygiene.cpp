@@ -93,7 +93,7 @@ template <class Solver> void checkTwoSteps(Solver& solver) {
   const std::uint64_t offsets_bytes = sizeof(size_t) * (solver.particles().n_owned + 1);
   for (const auto& [what, size] : events.deep_copies) {
     bool ok = what.find("Isph::") == std::string::npos && (what == " <- " ? size <= scalar_copy_bytes : false);
-    ok = ok || (what == "dst <- Isph::NeighborSelect::offset" && size <= offsets_bytes);
+    ok = ok || (what == "dst <- Isph::NeighborList::offset" && size <= offsets_bytes);
     for (const auto& a : allowed_copies) ok = ok || what == a.first;
     for (const auto& c : coarse_level_labels)
       if (what.rfind(c, 0) == 0 && size > coarse_level_bytes) ok = false;
