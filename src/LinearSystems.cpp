@@ -62,6 +62,7 @@ struct System {
   Teuchos::RCP<solver_t> solver;
   Teuchos::RCP<mv_t> x, b;
   bool new_maps = true;  ///< a rebuild since the last solve: a new hierarchy
+  double scale = 1.0;    ///< A holds the system divided by this: the right-hand side is too, apply() multiplies
 
   System(const std::string& n, const Teuchos::ParameterList& p)
       : name(n), settings(systemSettings(n, p)), belos(Teuchos::rcp(new Teuchos::ParameterList(settings.belos))),
@@ -104,6 +105,7 @@ struct System {
       problem = Teuchos::null;
     }
     copyIn(rhs, *b);
+    if (scale != 1.0) b->scale(1.0 / scale);
     copyIn(guess, *x);
     double t = MPI_Wtime();
     // a new hierarchy after a rebuild (new maps); between rebuilds each step has a new pattern
@@ -191,6 +193,10 @@ struct LinearSystems::Impl {
   /// Both matrices' values when the systems are used in turn (see the constructor); not under
   /// reuse: keep, where each matrix gets storage of its own.
   matrix_t::local_matrix_device_type::values_type shared_values;
+  /// Rows in place (rowsInPlace()): what the shared values hold now, and each row's diagonal of
+  /// -L, kept when the first fill negates the rows (the other fill puts it back exactly).
+  enum class Held { Other, Laplacian, Helmholtz, Poisson } held = Held::Other;
+  Kokkos::View<double*, MemSpace> minus_l_diagonal;
   System helmholtz, poisson;
   bool with_helmholtz, in_turn;
   Impl(MPI_Comm c, const Teuchos::ParameterList& h, const Teuchos::ParameterList& p, bool with_h, bool turn)
@@ -213,6 +219,7 @@ void LinearSystems::release() {
   }
   I.graph = Teuchos::null;
   I.shared_values = decltype(I.shared_values)();
+  I.held = Impl::Held::Other;
   I.pattern = MatrixPattern();
 }
 
@@ -244,6 +251,9 @@ void LinearSystems::setPattern(const MatrixPattern& pattern) {
   const bool shared = I.in_turn && !holdsPattern();
   if (shared && I.shared_values.extent(0) < nnz)
     I.shared_values = values_t(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::LinearSystems::values"), nnz + nnz / 16);
+  I.held = Impl::Held::Other;
+  if (static_cast<int>(I.minus_l_diagonal.extent(0)) != pattern.n_rows)
+    I.minus_l_diagonal = Kokkos::View<double*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::LinearSystems::diagonal"), pattern.n_rows);
   for (System* s : {&I.helmholtz, &I.poisson}) {
     if (s == &I.helmholtz && !I.with_helmholtz) continue;  // explicit viscous term: no Helmholtz matrix
     s->setMatrix(I.graph, shared ? values_t(Kokkos::subview(I.shared_values, Kokkos::make_pair(size_t(0), nnz)))
@@ -280,13 +290,65 @@ void fillValues(matrix_t& A, const MatrixPattern& p, const Kokkos::View<const do
 }
 }  // namespace
 
+Kokkos::View<double*, MemSpace> LinearSystems::rowsInPlace() {
+  Impl& I = *impl_;
+  if (!I.in_turn || holdsPattern() || I.graph.is_null()) return {};
+  I.held = Impl::Held::Laplacian;
+  return Kokkos::subview(I.shared_values, Kokkos::make_pair(size_t(0), I.pattern.entries.extent(0)));
+}
+
+namespace {
+/// In place on the shared values: the Laplacian's rows negated (first fill after they were
+/// written; each row's diagonal of -L kept), then the diagonal = kept + add + relative_shift
+/// |kept|; the pinned row becomes identity.
+void fillInPlace(matrix_t& A, const MatrixPattern& p, const Kokkos::View<double*, MemSpace>& kept, bool negate, double add, double relative_shift, int pin) {
+  A.resumeFill();
+  {
+    const auto values = A.getLocalMatrixDevice().values;
+    const auto diag = p.diag;
+    const auto row_map = p.row_map;
+    Kokkos::parallel_for(
+        "Isph::LinearSystems::fillInPlace", Kokkos::RangePolicy<ExecSpace>(0, p.n_rows), KOKKOS_LAMBDA(int i) {
+          if (negate) {
+            for (size_t k = row_map(i); k < row_map(i + 1); ++k) values(k) = -values(k);
+            kept(i) = values(diag(i));
+          }
+          if (i == pin)
+            for (size_t k = row_map(i); k < row_map(i + 1); ++k) values(k) = 0.0;
+          const double a = kept(i);
+          values(diag(i)) = i == pin ? 1.0 : a + add + relative_shift * (a < 0 ? -a : a);
+        });
+    Kokkos::fence();
+  }
+  auto params = Teuchos::parameterList();
+  params->set("No Nonlocal Changes", true);
+  A.fillComplete(params);
+}
+}  // namespace
+
 void LinearSystems::fillHelmholtz(const Kokkos::View<const double*, MemSpace>& rows, double c) {
-  fillValues(*impl_->helmholtz.A, impl_->pattern, rows, -c, 1.0, 0.0, -1);
+  Impl& I = *impl_;
+  if (I.held == Impl::Held::Other || rows.data() != I.shared_values.data()) {
+    I.helmholtz.scale = 1.0;
+    return fillValues(*I.helmholtz.A, I.pattern, rows, -c, 1.0, 0.0, -1);
+  }
+  // in place: the matrix holds A_H / c = I / c - L (same solution, the right-hand side / c)
+  if (I.held == Impl::Held::Poisson || !(c > 0.0))
+    throw std::logic_error("LinearSystems: Helmholtz rows in place need c > 0 and the Laplacian's rows or Poisson's not yet filled");
+  fillInPlace(*I.helmholtz.A, I.pattern, I.minus_l_diagonal, I.held == Impl::Held::Laplacian, 1.0 / c, 0.0, -1);
+  I.helmholtz.scale = c;
+  I.held = Impl::Held::Helmholtz;
 }
 void LinearSystems::fillPoisson(const Kokkos::View<const double*, MemSpace>& rows) {
+  Impl& I = *impl_;
   const auto& ns = null_space_;
   using K = NullSpaceTreatment::Kind;
-  fillValues(*impl_->poisson.A, impl_->pattern, rows, -1.0, 0.0, ns.kind == K::Shift ? ns.shift : 0.0, ns.kind == K::Pin ? ns.pin_row : -1);
+  const double shift = ns.kind == K::Shift ? ns.shift : 0.0;
+  const int pin = ns.kind == K::Pin ? ns.pin_row : -1;
+  if (I.held == Impl::Held::Other || rows.data() != I.shared_values.data()) return fillValues(*I.poisson.A, I.pattern, rows, -1.0, 0.0, shift, pin);
+  if (I.held == Impl::Held::Poisson) throw std::logic_error("LinearSystems: Poisson rows in place filled twice");
+  fillInPlace(*I.poisson.A, I.pattern, I.minus_l_diagonal, I.held == Impl::Held::Laplacian, 0.0, shift, pin);
+  I.held = Impl::Held::Poisson;
 }
 
 void LinearSystems::applyHelmholtz(const ColumnsView& x, const ColumnsView& y) {
@@ -298,7 +360,7 @@ void LinearSystems::applyHelmholtz(const ColumnsView& x, const ColumnsView& y) {
     s.problem = Teuchos::null;
   }
   copyIn(x, *s.x);
-  s.A->apply(*s.x, *s.b);
+  s.A->apply(*s.x, *s.b, Teuchos::NO_TRANS, s.scale, 0.0);
   copyOut(*s.b, y);
 }
 

@@ -115,6 +115,11 @@ public:
   /// pattern needs storage of its own.
   bool holdsPattern() const;
 
+  /// The matrices' own storage for the Laplacian's rows (systems in turn, not under reuse: keep;
+  /// else empty), after setPattern(): rows written there need no array of their own. The fills
+  /// given this View then turn it into each matrix in place (Helmholtz first, as A_H / c with
+  /// the right-hand side scaled to match; Poisson exactly -L), once each until it is rewritten.
+  Kokkos::View<double*, MemSpace> rowsInPlace();
   /// A_H = I - c L, L given as corrected-Laplacian rows on the neighbour list's entries.
   void fillHelmholtz(const Kokkos::View<const double*, MemSpace>& laplacian_rows, double c);
   /// A_P = -L, with the null-space treatment (shifted diagonal, or a pinned identity row).

@@ -219,6 +219,7 @@ private:
     disc_.setSkin(skin_);
     sys_.release();  // the old matrices and hierarchies go first: the peak holds one set
     pattern_ = MatrixPattern();
+    rows_ = ScalarView<MemSpace>();
     disc_.rebuild(P_, false);  // the step selects its pairs at the midpoint
     const int n = P_.n_owned;
     w_.allocate(n, P_.capacity(), mode_);
@@ -242,7 +243,11 @@ private:
     check_neighbors_ = false;
     fillMatrixPattern(disc_.columns(), disc_.neighbors(), pattern_, sys_.holdsPattern());
     sys_.setPattern(pattern_);
-    w_.reservePairs(disc_.neighbors().numPairs(), mode_);
+    // the Laplacian's rows in the matrices' own storage when both systems can turn them into
+    // theirs in place (periodic, Lagrangian: 8 bytes per pair less); else an array of their own
+    rows_ = mode_.separatePoissonRows() ? ScalarView<MemSpace>() : sys_.rowsInPlace();
+    w_.reservePairs(disc_.neighbors().numPairs(), mode_, rows_.extent(0) == 0);
+    if (rows_.extent(0) == 0) rows_ = w_.rows;
   }
 
   /// Volumes, corrections and the Laplacian's rows at the current positions; fixed particles
@@ -250,14 +255,14 @@ private:
   void correction(bool geometry_moved) {
     if (geometry_moved) {
       disc_.refresh(P_);
-      disc_.laplacianRows(P_, w_.rows);
-      if (mode_.separatePoissonRows()) copyValues(ExecSpace(), w_.rows, w_.poisson_rows);  // the pressure's Laplacian, before advection and the mirror
+      disc_.laplacianRows(P_, rows_);
+      if (mode_.separatePoissonRows()) copyValues(ExecSpace(), rows_, w_.poisson_rows);  // the pressure's Laplacian, before advection and the mirror
     } else {
-      copyValues(ExecSpace(), w_.poisson_rows, w_.rows);  // fluid rows: the Laplacian (wall rows are emptied by the mirror's fold)
+      copyValues(ExecSpace(), w_.poisson_rows, rows_);  // fluid rows: the Laplacian (wall rows are emptied by the mirror's fold)
     }
     // particles that stay in place carry no momentum: the advection term goes into the
     // velocity rows, linearised about u^n: nu L - u^n . grad
-    if (!mode_.lagrangian()) disc_.addConvection(P_, P_.u, -1.0 / s_.viscosity, w_.rows);
+    if (!mode_.lagrangian()) disc_.addConvection(P_, P_.u, -1.0 / s_.viscosity, rows_);
   }
 
   void predict() {
@@ -275,7 +280,7 @@ private:
       }
       return;
     }
-    sys_.fillHelmholtz(w_.rows, theta * dt * s_.viscosity);
+    sys_.fillHelmholtz(rows_, theta * dt * s_.viscosity);
     HelmholtzRhsTerms terms;
     terms.r = (1.0 - theta) / theta;
     terms.dt_rho = dt_rho;
@@ -298,7 +303,7 @@ private:
     // a pinned row turns any inconsistency into a point source there: make b as consistent as
     // the volumes (nearly the left null vector) allow. The shift sends it into the constant.
     if (s_.singular_poisson) removeWeightedMean(Kokkos::subview(w_.b, Kokkos::ALL(), 0), nf);
-    sys_.fillPoisson(mode_.separatePoissonRows() ? w_.poisson_rows : w_.rows);
+    sys_.fillPoisson(mode_.separatePoissonRows() ? w_.poisson_rows : rows_);
     const auto st = sys_.solvePoisson(w_.b, w_.dp_cols);
     last_poisson_iterations_ = st.iterations;
     record(st, counts_.poisson, "Poisson");
@@ -359,7 +364,7 @@ private:
   void wallRows(bool geometry_moved) {
     if (geometry_moved) disc_.wallDistances(P_);
     disc_.halo().update(P_.u);  // the ghost walls' velocities
-    disc_.foldWalls(P_, w_.rows, w_.known);
+    disc_.foldWalls(P_, rows_, w_.known);
     if (geometry_moved) disc_.neumannWallRows(P_, w_.poisson_rows);
   }
 
@@ -391,6 +396,7 @@ private:
   PhaseTimer& timer_;
   StepWork<Dim> w_;
   MatrixPattern pattern_;
+  ScalarView<MemSpace> rows_;  ///< the Laplacian's rows (velocity rows with walls): w_.rows, or the matrices' storage
   double time_ = 0.0, max_displacement_ = 0.0, divergence_ = 0.0, max_speed_ = 0.0, skin_ = 0.0;
   int steps_ = 0, last_poisson_iterations_ = 0;
   bool force_rebuild_ = true, step_started_ = false, step_completed_ = false;

@@ -46,10 +46,12 @@ template <int Dim> struct StepWork {
     }
   }
   /// Room for the rows of `pairs` neighbour pairs, with a sixteenth to spare (the pairs within the
-  /// support change from step to step: this allocates only when they outgrow it).
-  void reservePairs(size_t pairs, const StepMode& mode) {
+  /// support change from step to step: this allocates only when they outgrow it); `own_rows`
+  /// false: the Laplacian's rows live in the matrices (LinearSystems::rowsInPlace).
+  void reservePairs(size_t pairs, const StepMode& mode, bool own_rows = true) {
     const size_t room = pairs + pairs / 16;
-    if (rows.extent(0) < pairs) rows = ScalarView<MemSpace>("Isph::Projection::laplacianRows", room);
+    if (!own_rows) rows = ScalarView<MemSpace>();
+    if (own_rows && rows.extent(0) < pairs) rows = ScalarView<MemSpace>("Isph::Projection::laplacianRows", room);
     if (mode.separatePoissonRows() && poisson_rows.extent(0) < pairs) poisson_rows = ScalarView<MemSpace>("Isph::Projection::poissonRows", room);
   }
 };

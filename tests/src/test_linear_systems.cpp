@@ -40,7 +40,9 @@ struct Solution {
   double error_discrete = 0, error_analytic = 0, error_helmholtz = 0, error_apply = 0;
 };
 
-Solution solveOn(MPI_Comm comm) {
+/// `in_place`: the systems in turn, the Laplacian's rows written into the matrices' storage
+/// (LinearSystems::rowsInPlace), Helmholtz filled and solved before Poisson (the step's order).
+Solution solveOn(MPI_Comm comm, bool in_place = false) {
   const int m = 40;
   const double L = 2.0 * M_PI, dx = L / m, c = 0.7;
   const Box<2> box{{0.0, 0.0}, {L, L}, {true, true}};
@@ -67,15 +69,16 @@ Solution solveOn(MPI_Comm comm) {
     for (int i = 0; i < n; ++i)
       if (g(i) == 0) pin = i;
   }
-  LinearSystems sys(comm, systemParams("GMRES"), systemParams("GMRES"));
+  LinearSystems sys(comm, systemParams("GMRES"), systemParams("GMRES"), true, in_place);
   NullSpaceTreatment ns;
   ns.kind = NullSpaceTreatment::Kind::Pin;
   ns.pin_row = pin;
   sys.setColumns(disc.columns(), coords, ns);
   sys.setPattern(pattern);
-  ScalarView<MemSpace> rows("Isph::Test::rows", disc.neighbors().numPairs());
+  ScalarView<MemSpace> rows = in_place ? sys.rowsInPlace() : ScalarView<MemSpace>("Isph::Test::rows", disc.neighbors().numPairs());
+  EXPECT_EQ(rows.extent(0), disc.neighbors().numPairs());
   disc.laplacianRows(P, rows);
-  sys.fillPoisson(rows);
+  if (!in_place) sys.fillPoisson(rows);
   sys.fillHelmholtz(rows, c);
 
   // exact fields (with ghosts) and their discrete images under the kernels
@@ -91,16 +94,6 @@ Solution solveOn(MPI_Comm comm) {
   disc.laplacian(P, u0, lap_u0);
   disc.laplacian(P, u1, lap_u1);
 
-  // Poisson, discrete right-hand side -L p_e: the solution is p_e up to a constant
-  ColumnsView b("Isph::Test::b", n, 1), sol("Isph::Test::sol", n, 1), b2("Isph::Test::b2", n, 1), sol2("Isph::Test::sol2", n, 1);
-  Kokkos::parallel_for(
-      Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
-        b(i, 0) = -lap_pe(i);
-        b2(i, 0) = 5.0 * pe(i);  // -laplacian of p_e, analytically
-      });
-  const auto s1 = sys.solvePoisson(b, sol);
-  const auto s2 = sys.solvePoisson(b2, sol2);
-  EXPECT_TRUE(s1.converged && s2.converged);
   // Helmholtz, two columns at once: rhs (I - cL) u
   ColumnsView hb("Isph::Test::hb", n, 2), hx("Isph::Test::hx", n, 2), hu("Isph::Test::hu", n, 2), hy("Isph::Test::hy", n, 2);
   Kokkos::parallel_for(
@@ -114,6 +107,17 @@ Solution solveOn(MPI_Comm comm) {
   const auto s3 = sys.solveHelmholtz(hb, hx);
   EXPECT_TRUE(s3.converged);
 
+  // Poisson, discrete right-hand side -L p_e: the solution is p_e up to a constant
+  ColumnsView b("Isph::Test::b", n, 1), sol("Isph::Test::sol", n, 1), b2("Isph::Test::b2", n, 1), sol2("Isph::Test::sol2", n, 1);
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+        b(i, 0) = -lap_pe(i);
+        b2(i, 0) = 5.0 * pe(i);  // -laplacian of p_e, analytically
+      });
+  if (in_place) sys.fillPoisson(rows);  // turns the Helmholtz matrix into Poisson's
+  const auto s1 = sys.solvePoisson(b, sol);
+  const auto s2 = sys.solvePoisson(b2, sol2);
+  EXPECT_TRUE(s1.converged && s2.converged);
   Solution out;
   out.poisson_iterations = s1.iterations;
   out.helmholtz_iterations = s3.iterations;
@@ -173,4 +177,20 @@ TEST(LinearSystems, PoissonAndHelmholtzSolveAndAgreeWithOneRank) {
   for (const auto& kv : d.by_gid)
     for (std::size_t c = 0; c < kv.second.size(); ++c) worst = std::max(worst, std::abs(kv.second[c] - one.by_gid.at(kv.first)[c]));
   EXPECT_LT(worst, 1e-8) << "solutions independent of the rank count";
+}
+
+TEST(LinearSystems, RowsInPlaceSolveAsSeparateRows) {
+  // one values array for the rows and both matrices (Helmholtz as A_H / c with its right-hand
+  // side scaled, Poisson restored exactly from the kept diagonal): the same solutions and product
+  const Solution a = solveOn(MPI_COMM_WORLD), b = solveOn(MPI_COMM_WORLD, true);
+  EXPECT_EQ(a.poisson_iterations, b.poisson_iterations);
+  EXPECT_EQ(a.helmholtz_iterations, b.helmholtz_iterations);
+  double worst[5] = {0, 0, 0, 0, 0};
+  for (const auto& kv : a.by_gid)
+    for (std::size_t c = 0; c < kv.second.size(); ++c) worst[c] = std::max(worst[c], std::abs(kv.second[c] - b.by_gid.at(kv.first)[c]));
+  EXPECT_EQ(worst[0], 0.0) << "Poisson, discrete rhs: the same matrix, bit for bit";
+  EXPECT_EQ(worst[1], 0.0) << "Poisson, analytic rhs";
+  EXPECT_LT(std::max(worst[2], worst[3]), 1e-12) << "Helmholtz solution (scaled system)";
+  EXPECT_LT(worst[4], 1e-12) << "Helmholtz product";
+  EXPECT_LT(b.error_apply, 1e-12);
 }
