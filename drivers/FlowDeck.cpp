@@ -46,6 +46,11 @@ Teuchos::ParameterList solverDefaults(const std::string& solver, int krylov_bloc
       .set("reuse", std::string("refresh"),
            "between neighbour rebuilds (a new pattern every step, the same maps): keep (the hierarchy of the rebuild step), refresh (MueLu "
            "reuse: type RAP on the new matrix) or rebuild");
+  p.sublist("preconditioner")
+      .set("filter", 0.0,
+           "in [0, 1): > 0 builds the preconditioner on the matrix without the entries weaker than filter times their row's strongest "
+           "off-diagonal (lumped onto the diagonal): a sparser hierarchy, cheaper to set up and apply, for the Krylov solver on the "
+           "full matrix");
   Teuchos::ParameterList& b = p.sublist("Belos");
   b.set("Convergence Tolerance", 1e-10);
   b.set("Maximum Iterations", 500);

@@ -14,6 +14,7 @@
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
 #include <sstream>
+#include <kernels/FilteredRows.hpp>
 #include <stdexcept>
 
 namespace Isph {
@@ -57,6 +58,10 @@ struct System {
   SystemSettings settings;
   Teuchos::RCP<Teuchos::ParameterList> belos, muelu;
   Teuchos::RCP<matrix_t> A;
+  Teuchos::RCP<matrix_t> A_prec;  ///< what M is built on: A without its weak entries (settings.filter), or null (A)
+  Kokkos::View<size_t*, MemSpace> filtered_offset;
+  Kokkos::View<int*, MemSpace> filtered_column;
+  Kokkos::View<double*, MemSpace> filtered_value;
   Teuchos::RCP<prec_t> M;
   Teuchos::RCP<problem_t> problem;
   Teuchos::RCP<solver_t> solver;
@@ -110,13 +115,14 @@ struct System {
     double t = MPI_Wtime();
     // a new hierarchy after a rebuild (new maps); between rebuilds each step has a new pattern
     // (the pairs within the support): keep the hierarchy, refresh it on the new A, or rebuild it
+    const Teuchos::RCP<matrix_t> B = A_prec.is_null() ? A : A_prec;
     if (M.is_null() || new_maps || settings.reuse == PreconditionerReuse::Rebuild) {
       Teuchos::ParameterList ml(*muelu);
       ml.sublist("user data").set("Coordinates", coordinates);
-      M = MueLu::CreateTpetraPreconditioner(Teuchos::rcp_implicit_cast<op_t>(A), ml);
+      M = MueLu::CreateTpetraPreconditioner(Teuchos::rcp_implicit_cast<op_t>(B), ml);
       problem = Teuchos::null;
     } else if (settings.reuse == PreconditionerReuse::Refresh) {  // the values change every step, the pattern too if particles move
-      MueLu::ReuseTpetraPreconditioner(A, *M);
+      MueLu::ReuseTpetraPreconditioner(B, *M);
     }
     new_maps = false;
     Kokkos::fence();
@@ -171,6 +177,12 @@ SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterL
                                   "': with preconditioner.reuse refresh it must be RAP (coarse levels kept, fine smoother on the new matrix), since "
                                   "the pattern changes every step");
   }
+  if (p.sublist("preconditioner").isParameter("filter")) {
+    s.filter = p.sublist("preconditioner").get<double>("filter");
+    if (!(s.filter >= 0.0 && s.filter < 1.0))
+      throw std::invalid_argument("solver." + name + ".preconditioner.filter is " + std::to_string(s.filter) +
+                                  ": it must be in [0, 1) (0: the preconditioner on the matrix itself)");
+  }
   if (s.type == PreconditionerType::Chebyshev) {  // MueLu's one level is its "coarse" solver: a Chebyshev smoother
     s.muelu.set("max levels", 1);
     s.muelu.set("coarse: type", std::string("CHEBYSHEV"));
@@ -215,7 +227,7 @@ void LinearSystems::release() {
     s->solver = Teuchos::null;
     s->problem = Teuchos::null;
     s->M = Teuchos::null;
-    s->A = Teuchos::null;
+    s->A = s->A_prec = Teuchos::null;
   }
   I.graph = Teuchos::null;
   I.shared_values = decltype(I.shared_values)();
@@ -326,6 +338,33 @@ void fillInPlace(matrix_t& A, const MatrixPattern& p, const Kokkos::View<double*
 }
 }  // namespace
 
+namespace {
+/// s.A_prec: s.A without the entries weaker than settings.filter times their row's strongest
+/// off-diagonal, lumped (kernels/
+/// FilteredRows.hpp), on the same maps, in storage kept from step to step.
+void filterForPreconditioner(System& s, const MatrixPattern& p) {
+  if (!(s.settings.filter > 0.0)) return;
+  const auto lA = s.A->getLocalMatrixDevice();
+  const int n = p.n_rows;
+  if (static_cast<int>(s.filtered_offset.extent(0)) != n + 1)
+    s.filtered_offset = Kokkos::View<size_t*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::LinearSystems::filteredOffset"), n + 1);
+  const size_t nnz = filteredCount(ExecSpace(), n, lA.graph.row_map, lA.values, p.diag, s.settings.filter, s.filtered_offset);
+  if (s.filtered_column.extent(0) < nnz || s.holdsMatrix()) {  // a kept preconditioner holds the last one
+    s.filtered_column = Kokkos::View<int*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::LinearSystems::filteredColumn"), nnz + nnz / 16);
+    s.filtered_value = Kokkos::View<double*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::LinearSystems::filteredValue"), nnz + nnz / 16);
+  }
+  const auto cols = Kokkos::subview(s.filtered_column, Kokkos::make_pair(size_t(0), nnz));
+  const auto vals = Kokkos::subview(s.filtered_value, Kokkos::make_pair(size_t(0), nnz));
+  filteredFill(ExecSpace(), n, lA.graph.row_map, lA.graph.entries, lA.values, p.diag, s.settings.filter, s.filtered_offset, cols, vals);
+  Kokkos::fence();
+  graph_t::local_graph_device_type local(cols, s.filtered_offset);
+  const auto& G = *s.A->getCrsGraph();
+  auto graph = Teuchos::rcp(new graph_t(local, G.getRowMap(), G.getColMap(), G.getDomainMap(), G.getRangeMap(), G.getImporter(), Teuchos::null));
+  s.A_prec = Teuchos::rcp(new matrix_t(graph, matrix_t::local_matrix_device_type::values_type(vals)));
+  s.A_prec->fillComplete();
+}
+}  // namespace
+
 void LinearSystems::fillHelmholtz(const Kokkos::View<const double*, MemSpace>& rows, double c) {
   Impl& I = *impl_;
   if (I.held == Impl::Held::Other || rows.data() != I.shared_values.data()) {
@@ -345,10 +384,14 @@ void LinearSystems::fillPoisson(const Kokkos::View<const double*, MemSpace>& row
   using K = NullSpaceTreatment::Kind;
   const double shift = ns.kind == K::Shift ? ns.shift : 0.0;
   const int pin = ns.kind == K::Pin ? ns.pin_row : -1;
-  if (I.held == Impl::Held::Other || rows.data() != I.shared_values.data()) return fillValues(*I.poisson.A, I.pattern, rows, -1.0, 0.0, shift, pin);
-  if (I.held == Impl::Held::Poisson) throw std::logic_error("LinearSystems: Poisson rows in place filled twice");
-  fillInPlace(*I.poisson.A, I.pattern, I.minus_l_diagonal, I.held == Impl::Held::Laplacian, 0.0, shift, pin);
-  I.held = Impl::Held::Poisson;
+  if (I.held == Impl::Held::Other || rows.data() != I.shared_values.data()) {
+    fillValues(*I.poisson.A, I.pattern, rows, -1.0, 0.0, shift, pin);
+  } else {
+    if (I.held == Impl::Held::Poisson) throw std::logic_error("LinearSystems: Poisson rows in place filled twice");
+    fillInPlace(*I.poisson.A, I.pattern, I.minus_l_diagonal, I.held == Impl::Held::Laplacian, 0.0, shift, pin);
+    I.held = Impl::Held::Poisson;
+  }
+  filterForPreconditioner(I.poisson, I.pattern);
 }
 
 void LinearSystems::applyHelmholtz(const ColumnsView& x, const ColumnsView& y) {

@@ -32,6 +32,7 @@ struct SystemSettings {
   KrylovSolver solver = KrylovSolver::GMRES;
   PreconditionerReuse reuse = PreconditionerReuse::Keep;
   PreconditionerType type = PreconditionerType::Amg;
+  double filter = 0.0;  ///< > 0: the preconditioner is built on A without its entries weaker than filter times their row's strongest off-diagonal (lumped)
   Teuchos::ParameterList belos, muelu;  ///< passed to the libraries as given (Chebyshev: MueLu on one level)
 };
 
@@ -40,7 +41,7 @@ const Choices<PreconditionerType>& preconditionerTypes();
 const Choices<PreconditionerReuse>& preconditionerReuses();
 
 /// Reads `p` (solver: GMRES|CG, preconditioner.reuse: keep|refresh|rebuild, preconditioner.type:
-/// amg|chebyshev (absent: amg), Belos, MueLu) of
+/// amg|chebyshev (absent: amg), preconditioner.filter in [0, 1) (absent: 0), Belos, MueLu) of
 /// system `name`; throws std::invalid_argument naming the key `solver.NAME....` and its options.
 SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterList& p);
 

@@ -4,13 +4,13 @@
 # Run: mpirun -np N isph drivers/scenes/bench_3d.yaml [--set benchmark.quick=true]
 #
 # Tuned for the step's cost (measured in README "Performance"): a skin of 1.5 spacings keeps the
-# candidate list for three steps at CFL 0.25; the pressure solve stops at a relative residual of
-# 1e-8 (the velocity error is the same to four digits as at 1e-10) and smooths with Chebyshev
-# (more iterations than Gauss-Seidel, each a third of the cost). The first coarsening ("level
-# 1") drops the entries with |a_ij| < 0.02 sqrt(a_ii a_jj) from the aggregation graph: with all
-# of a row's ~105 neighbours in it, aggregates held ~150 rows (the second coarsening ~80), and
-# the iterations grew with size (15.8 at 32k, 20.6 at 216k) and ranks; dropped, the first
-# level coarsens ~27:1 and the iterations stay at 14-16 (README "Performance of the step").
+# halo for three steps at CFL 0.25; the pressure solve stops at a relative residual of 1e-8 (the
+# velocity error is the same to four digits as at 1e-10). Its multigrid is built on the matrix
+# without the entries weaker than 0.2 times their row's strongest off-diagonal, lumped onto the
+# diagonal (preconditioner.filter: 25 of the ~105 entries per row are kept), and smooths with
+# Chebyshev of degree 3: the hierarchy on all ~105 neighbours of a row cost 2.5-3x the setup
+# (the products of a 105-entry matrix) and 0.3-0.5 kB more per particle; on the sparse one GMRES
+# on the full matrix needs 10.6-10.8 iterations from 32k to 216k particles (14-16 before).
 isph:
   scene: bench_3d
   fluid:
@@ -21,12 +21,14 @@ isph:
     skin: 1.5
   solver:
     poisson:
+      preconditioner:
+        filter: 0.2
       Belos:
         "Convergence Tolerance": 1.0e-8
       MueLu:
         "smoother: type": CHEBYSHEV
-        "level 1":
-          "aggregation: drop tol": 0.02
+        "smoother: params":
+          "chebyshev: degree": 3
   benchmark:
     particles_per_rank: 30000
     warmup_steps: 3

@@ -72,6 +72,7 @@ cases = [
     ([tg, "--set", "solver.poisson.solver=CGS"], "solver.poisson.solver must be GMRES or CG"),
     ([tg, "--set", "solver.helmholtz.preconditioner.reuse=always"], "preconditioner.reuse must be refresh, keep or rebuild"),
     ([tg, "--set", "solver.poisson.MueLu.reuse: type=tP"], "with preconditioner.reuse refresh it must be RAP"),
+    ([tg, "--set", "solver.poisson.preconditioner.filter=1.5"], "solver.poisson.preconditioner.filter is 1.5"),
     ([tg, "--set", "solver.poisson.null_space=ignore"], "solver.poisson.null_space must be shift or pin"),
     ([tg, "--set", "solver.poisson.null_space_shift=0"], "null_space_shift must be in (0, 1e-3)"),
     ([tg, "--set", "output.every=5"], "output.every > 0 needs --output DIR"),

@@ -7,6 +7,7 @@
 #include <kernels/Advection.hpp>
 #include <kernels/FieldChecks.hpp>
 #include <kernels/FieldCopy.hpp>
+#include <kernels/FilteredRows.hpp>
 #include <kernels/HelmholtzRhs.hpp>
 #include <kernels/KernelProbe.hpp>
 #include <kernels/ManufacturedField.hpp>
@@ -338,3 +339,56 @@ TYPED_TEST(StepKernels, ManufacturedFieldAndItsErrors) {
 }
 
 }  // namespace
+
+TYPED_TEST(StepKernels, FilteredRowsKeepTheStrongEntriesAndTheRowSums) {
+  // rows of a Laplacian-like matrix: diagonal, strong and weak off-diagonals of both signs, a
+  // pinned row (diagonal only) and a row whose off-diagonals are all equal
+  using Mem = typename TypeParam::memory_space;
+  const std::vector<std::vector<std::pair<int, double>>> rows = {
+      {{0, 6.0}, {1, -2.0}, {2, -0.3}, {3, -3.0}, {4, 0.5}},  // strongest 3: keeps -2, -3 (>= 0.2 * 3 = 0.6), drops -0.3, 0.5
+      {{0, -2.0}, {1, 4.0}, {4, -2.0}},                       // all kept
+      {{0, 0.0}, {2, 1.0}, {3, 0.0}},                         // pinned: stored zeros dropped, the diagonal alone
+      {{1, -0.1}, {2, -0.1}, {3, 0.2}, {4, -0.1}}};           // equal magnitudes: all kept
+  const double tol = 0.2;
+  std::vector<size_t> off{0}, diag;
+  std::vector<int> col;
+  std::vector<double> val;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    for (const auto& [c, v] : rows[i]) {
+      if (c == static_cast<int>(i)) diag.push_back(col.size());
+      col.push_back(c);
+      val.push_back(v);
+    }
+    off.push_back(col.size());
+  }
+  const int n = static_cast<int>(rows.size());
+  auto toDevice = [](const auto& h, const char* label) {
+    Kokkos::View<typename std::decay_t<decltype(h)>::value_type*, Mem> v(std::string(label), h.size());
+    auto m = Kokkos::create_mirror_view(v);
+    for (std::size_t k = 0; k < h.size(); ++k) m(k) = h[k];
+    Kokkos::deep_copy(v, m);
+    return v;
+  };
+  auto offset = toDevice(off, "Isph::Test::offsets"), d = toDevice(diag, "Isph::Test::diag");
+  auto column = toDevice(col, "Isph::Test::columns");
+  auto value = toDevice(val, "Isph::Test::values");
+  Kokkos::View<size_t*, Mem> out_offset("Isph::Test::offset", n + 1);
+  const size_t kept = filteredCount(TypeParam(), n, offset, value, d, tol, out_offset);
+  EXPECT_EQ(kept, 3u + 3u + 1u + 4u);
+  Kokkos::View<int*, Mem> out_column("Isph::Test::column", kept);
+  Kokkos::View<double*, Mem> out_value("Isph::Test::value", kept);
+  filteredFill(TypeParam(), n, offset, column, value, d, tol, out_offset, out_column, out_value);
+  const auto o = IsphTest::toHost(out_offset);
+  const auto c = IsphTest::toHost(out_column);
+  const auto v = IsphTest::toHost(out_value);
+  for (int i = 0; i < n; ++i) {
+    double sum_in = 0.0, sum_out = 0.0;
+    for (const auto& e : rows[i]) sum_in += e.second;
+    for (size_t k = o(i); k < o(i + 1); ++k) sum_out += v(k);
+    EXPECT_NEAR(sum_out, sum_in, 1e-14) << "row " << i << ": lumping keeps the row sum";
+  }
+  const std::vector<int> want_cols = {0, 1, 3, 0, 1, 4, 2, 1, 2, 3, 4};
+  for (size_t k = 0; k < kept; ++k) EXPECT_EQ(c(k), want_cols[k]) << "entry " << k;
+  EXPECT_DOUBLE_EQ(v(0), 6.0 - 0.3 + 0.5) << "the dropped entries on the diagonal";
+  EXPECT_DOUBLE_EQ(v(6), 1.0) << "the pinned row untouched";
+}

@@ -42,7 +42,8 @@ struct Solution {
 
 /// `in_place`: the systems in turn, the Laplacian's rows written into the matrices' storage
 /// (LinearSystems::rowsInPlace), Helmholtz filled and solved before Poisson (the step's order).
-Solution solveOn(MPI_Comm comm, bool in_place = false) {
+/// `filter` > 0: the Poisson preconditioner on the matrix without its weak entries.
+Solution solveOn(MPI_Comm comm, bool in_place = false, double filter = 0.0) {
   const int m = 40;
   const double L = 2.0 * M_PI, dx = L / m, c = 0.7;
   const Box<2> box{{0.0, 0.0}, {L, L}, {true, true}};
@@ -69,7 +70,9 @@ Solution solveOn(MPI_Comm comm, bool in_place = false) {
     for (int i = 0; i < n; ++i)
       if (g(i) == 0) pin = i;
   }
-  LinearSystems sys(comm, systemParams("GMRES"), systemParams("GMRES"), true, in_place);
+  Teuchos::ParameterList poisson = systemParams("GMRES");
+  poisson.sublist("preconditioner").set("filter", filter);
+  LinearSystems sys(comm, systemParams("GMRES"), poisson, true, in_place);
   NullSpaceTreatment ns;
   ns.kind = NullSpaceTreatment::Kind::Pin;
   ns.pin_row = pin;
@@ -193,4 +196,18 @@ TEST(LinearSystems, RowsInPlaceSolveAsSeparateRows) {
   EXPECT_LT(std::max(worst[2], worst[3]), 1e-12) << "Helmholtz solution (scaled system)";
   EXPECT_LT(worst[4], 1e-12) << "Helmholtz product";
   EXPECT_LT(b.error_apply, 1e-12);
+}
+
+TEST(LinearSystems, PreconditionerOnTheFilteredMatrixSolvesTheFullOne) {
+  // the hierarchy on the matrix without its weak entries (lumped): GMRES still solves the full
+  // matrix to its tolerance (a sparser preconditioner changes the iterations, not the solution)
+  const Solution a = solveOn(MPI_COMM_WORLD), b = solveOn(MPI_COMM_WORLD, true, 0.3);
+  EXPECT_LT(b.error_discrete, 1e-8);
+  double worst = 0.0;
+  for (const auto& kv : a.by_gid) worst = std::max(worst, std::abs(kv.second[0] - b.by_gid.at(kv.first)[0]));
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_LT(b.poisson_iterations, 60) << "a preconditioner still";
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0) std::printf("  poisson iterations: %d on the matrix, %d on the filtered matrix\n", a.poisson_iterations, b.poisson_iterations);
 }
