@@ -121,7 +121,10 @@ void flowParameters(Teuchos::ParameterList& p, double viscosity, double time_end
   p.set("resolution", resolution, resolution_doc);
   p.sublist("kernel").set("name", std::string("wendland_c2"), describeChoices(kernelTypes()));
   p.sublist("kernel").set("h_over_dx", 1.5, "smoothing length h in spacings (support 2h)");
-  p.sublist("neighbors").set("skin", 0.5, "extra search radius, in spacings; the list is rebuilt when a particle has moved skin/2");
+  p.sublist("neighbors")
+      .set(
+          "skin", 0.5,
+          "extra halo radius, in spacings: the halo (and the matrix columns) is rebuilt when a particle has moved skin/2; the pairs within the support are searched every step");
   p.sublist("neighbors").set("rebuild", std::string("skin"), describeChoices(rebuildPolicies()));
   p.sublist("fluid").set("viscosity", viscosity, "kinematic viscosity nu (length^2/time)");
   p.sublist("fluid").set("density", 1.0, "density rho (mass/length^d)");

@@ -101,8 +101,8 @@ template <int Dim> double memoryPreflight(MPI_Comm comm, const FlowSettings& s, 
   int ranks = 1;
   MPI_Comm_size(comm, &ranks);
   auto ball = [](double r) { return Dim == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r; };  // pairs per particle within r spacings
-  const double support = 2.0 * s.h_over_dx, candidates = ball(support + s.skin), pairs = ball(support);
-  const double per_rank = c.geometry->sites() / ranks, needed = estimatedPeakBytes(per_rank, candidates, pairs);
+  const double pairs = ball(2.0 * s.h_over_dx);
+  const double per_rank = c.geometry->sites() / ranks, needed = estimatedPeakBytes(per_rank, pairs);
   const double available = s.memory_available_gib > 0.0 ? s.memory_available_gib * 1073741824.0 : availableBytesPerRank(comm);
   if (s.memory_check && available > 0.0 && needed > available) {
     char msg[600];

@@ -58,14 +58,14 @@ inline double availableBytesPerRank(MPI_Comm comm) {
 }
 
 /// The peak resident memory of a rank holding `particles` (lattice sites, an upper bound) with
-/// `candidates` pairs each within support plus skin and `pairs` within the support, from a model
-/// fitted to measured peaks (2D Taylor-Green 65k, 3D ABC 64k at skin 0.5 and 1.5 spacings,
-/// Debian's Trilinos 13.2): about 80 MB of libraries and runtime, 1.25 kB per particle (fields,
-/// work arrays, halo buffers, Krylov bases), 6.7 B per candidate (the Verlet list and its build)
-/// and 21 B per pair (the selected list, matrix pattern, Laplacian rows, the matrices' values,
-/// the multigrid hierarchy's share).
-inline double estimatedPeakBytes(double particles, double candidates, double pairs) {
-  return 80e6 + particles * (1250.0 + 6.7 * candidates + 21.0 * pairs);
+/// `pairs` each within the kernel support, from a model fitted to measured peaks (bench_3d 216k
+/// at skin 1.5: 924 MB; 2D Taylor-Green 65k: 220 MB; Debian's Trilinos 13.2): about 80 MB of
+/// libraries and runtime, 1.25 kB per particle (fields, ghosts, work arrays, halo buffers,
+/// Krylov bases) and 25 B per pair (neighbour list, matrix pattern, the matrices' values, the
+/// multigrid hierarchy's share). No pair list within support plus skin is kept (the skin only
+/// widens the halo), so the skin does not enter.
+inline double estimatedPeakBytes(double particles, double pairs) {
+  return 80e6 + particles * (1250.0 + 25.0 * pairs);
 }
 
 }  // namespace Isph
