@@ -29,8 +29,9 @@ KOKKOS_INLINE_FUNCTION bool keepEntry(double a, bool diagonal, double limit) {
 /// The offsets of the filtered rows of the CSR matrix (offset, value) whose diagonal entries sit
 /// at `diag`, into out_offset (n + 1); returns the entries kept.
 template <class ExecSpace, class Offsets, class Values>
-size_t filteredCount(const ExecSpace& space, int n, const Offsets& offset, const Values& value, const Kokkos::View<size_t*, typename ExecSpace::memory_space>& diag,
-                     double tol, const Kokkos::View<size_t*, typename ExecSpace::memory_space>& out_offset) {
+size_t filteredCount(const ExecSpace& space, int n, const Offsets& offset, const Values& value,
+                     const Kokkos::View<size_t*, typename ExecSpace::memory_space>& diag, double tol,
+                     const Kokkos::View<size_t*, typename ExecSpace::memory_space>& out_offset) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   Kokkos::parallel_for(
       "Isph::FilteredRows::count", Policy(space, 0, n), KOKKOS_LAMBDA(int i) {
