@@ -17,6 +17,7 @@ add_library(isph_core
   Checkpoint.cpp
   Hdf5Rows.cpp
   LinearSystems.cpp
+  SystemSettings.cpp
   ParticleOutput.cpp
   Partitioner.cpp)
 add_dependencies(isph_core isph_build_info)

@@ -3,7 +3,8 @@
 /// \brief The two implicit systems of the projection step on one sparsity pattern: Helmholtz
 /// (I - c L) for all velocity components at once, and the pressure-increment Poisson system -L,
 /// as Tpetra matrices filled in place by Kokkos kernels, solved by Belos (GMRES by default) with
-/// MueLu smoothed aggregation. Tpetra, Belos and MueLu stay behind this interface (one .cpp).
+/// MueLu smoothed aggregation. Tpetra, Belos and MueLu stay behind this interface (one .cpp;
+/// the settings are read in SystemSettings.cpp).
 #include "Choice.hpp"
 #include "MatrixPattern.hpp"
 #include <Teuchos_ParameterList.hpp>

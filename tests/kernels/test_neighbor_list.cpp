@@ -214,7 +214,9 @@ TYPED_TEST(NeighborListTest, SearchInKeptStorageFollowsMovingPoints) {
     }
     const Rows want = bruteForce<3>(IsphTest::toHost(x), rows, n, 0.2);
     for (int i = 0; i < rows; ++i) ASSERT_EQ(got[i], want[i]) << "call " << call << ", row " << i;
-    if (call == 3) EXPECT_EQ(store.index.data(), storage) << "the storage was replaced although the pairs fit";
+    if (call == 3) {
+      EXPECT_EQ(store.index.data(), storage) << "the storage was replaced although the pairs fit";
+    }
     storage = store.index.data();
   }
 }
@@ -230,7 +232,9 @@ TYPED_TEST(NeighborListTest, CellsHoldTheirPointsInOrder) {
   std::vector<int> seen(5000, 0);
   for (int c = 0; c < cells.grid.numCells(); ++c)
     for (int k = off(c); k < off(c + 1); ++k) {
-      if (k > off(c)) ASSERT_LT(pts(k - 1), pts(k)) << "cell " << c;
+      if (k > off(c)) {
+        ASSERT_LT(pts(k - 1), pts(k)) << "cell " << c;
+      }
       ++seen[pts(k)];
     }
   EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), 5000) << "every point in exactly one cell";

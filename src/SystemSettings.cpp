@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The deck's solver settings of one implicit system, checked (kept apart from LinearSystems.cpp:
+// no Tpetra, Belos or MueLu header is needed to read them).
+#include "LinearSystems.hpp"
+#include <stdexcept>
+#include <string>
+
+namespace Isph {
+
+const Choices<KrylovSolver>& krylovSolvers() {
+  static const Choices<KrylovSolver> c{{"GMRES", KrylovSolver::GMRES}, {"CG", KrylovSolver::CG}};
+  return c;
+}
+const Choices<PreconditionerReuse>& preconditionerReuses() {
+  static const Choices<PreconditionerReuse> c{
+      {"refresh", PreconditionerReuse::Refresh}, {"keep", PreconditionerReuse::Keep}, {"rebuild", PreconditionerReuse::Rebuild}};
+  return c;
+}
+
+const Choices<PreconditionerType>& preconditionerTypes() {
+  static const Choices<PreconditionerType> c{{"amg", PreconditionerType::Amg}, {"chebyshev", PreconditionerType::Chebyshev}};
+  return c;
+}
+
+SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterList& p) {
+  SystemSettings s;
+  s.solver = choose("solver." + name + ".solver", p.get<std::string>("solver"), krylovSolvers());
+  s.reuse = choose("solver." + name + ".preconditioner.reuse", p.sublist("preconditioner").get<std::string>("reuse"), preconditionerReuses());
+  if (p.sublist("preconditioner").isParameter("type"))
+    s.type = choose("solver." + name + ".preconditioner.type", p.sublist("preconditioner").get<std::string>("type"), preconditionerTypes());
+  s.belos = p.sublist("Belos");
+  s.muelu = p.sublist("MueLu");
+  if (s.reuse == PreconditionerReuse::Refresh) {  // the fine pattern changes every step: nothing symbolic of it may be kept
+    const std::string t = s.muelu.get<std::string>("reuse: type", "RAP");
+    if (t != "RAP")  // tP keeps the prolongator's pattern and fails on the next step's graph (measured)
+      throw std::invalid_argument("solver." + name + ".MueLu.reuse: type is '" + t +
+                                  "': with preconditioner.reuse refresh it must be RAP (coarse levels kept, fine smoother on the new matrix), since "
+                                  "the pattern changes every step");
+  }
+  if (p.sublist("preconditioner").isParameter("filter")) {
+    s.filter = p.sublist("preconditioner").get<double>("filter");
+    if (!(s.filter >= 0.0 && s.filter < 1.0))
+      throw std::invalid_argument("solver." + name + ".preconditioner.filter is " + std::to_string(s.filter) +
+                                  ": it must be in [0, 1) (0: the preconditioner on the matrix itself)");
+  }
+  if (s.type == PreconditionerType::Chebyshev) {  // MueLu's one level is its "coarse" solver: a Chebyshev smoother
+    s.muelu.set("max levels", 1);
+    s.muelu.set("coarse: type", std::string("CHEBYSHEV"));
+    // its largest eigenvalue from 3 power iterations unless the deck says otherwise: Ifpack2's 10
+    // cost more than the solve (bench_3d, 216k: setup/solve 0.56 -> 0.20, same iterations)
+    Teuchos::ParameterList& coarse = s.muelu.sublist("coarse: params");
+    if (!coarse.isParameter("chebyshev: eigenvalue max iterations")) coarse.set("chebyshev: eigenvalue max iterations", 3);
+  }
+  return s;
+}
+
+}  // namespace Isph
