@@ -15,6 +15,7 @@
 #include <kernels/CorrectedDivergence.hpp>
 #include <kernels/CorrectedGradient.hpp>
 #include <kernels/CorrectedLaplacian.hpp>
+#include <kernels/FieldCopy.hpp>
 #include <kernels/GradientCorrection.hpp>
 #include <kernels/LaplacianCorrection.hpp>
 #include <kernels/MirroredVelocityGradient.hpp>
@@ -115,6 +116,13 @@ public:
   }
   void divergence(const Particles<Dim>& P, const PointView<Dim, MemSpace>& u, const ScalarView<MemSpace>& out) const {
     correctedDivergence(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), G(), ConstPointView<Dim, MemSpace>(u), out);
+  }
+  /// div u; with walls the trace of the mirrored velocity gradient (`scratch` holds it).
+  void mirroredDivergence(const Particles<Dim>& P, const PointView<Dim, MemSpace>& u, const TensorView<Dim, MemSpace>& scratch,
+                          const ScalarView<MemSpace>& out) const {
+    if (!walls_) return divergence(P, u, out);
+    velocityGradient(P, u, scratch);
+    gradientTrace(ExecSpace(), n_fluid_, ConstTensorView<Dim, MemSpace>(scratch), out);
   }
   void laplacian(const Particles<Dim>& P, const ScalarView<MemSpace>& f, const ScalarView<MemSpace>& out) const {
     correctedLaplacian(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), G(), L(), ConstScalarView<MemSpace>(f), out);

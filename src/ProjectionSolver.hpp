@@ -45,7 +45,7 @@ template <int Dim, class Kernel> class ProjectionSolver {
 public:
   ProjectionSolver(MPI_Comm comm, const Box<Dim>& box, const Kernel& w, const ProjectionSettings& s, const Teuchos::ParameterList& helmholtz,
                    const Teuchos::ParameterList& poisson, Particles<Dim> particles, PhaseTimer& timer, const RestartPoint& restart = {})
-      : comm_(comm), box_(box), s_(s), mode_(modeOf(s, particles)), P_(std::move(particles)), disc_(comm, box, w, s.skin),
+      : comm_(comm), box_(box), s_(s), mode_(stepMode(particles.hasWalls(), s.motion, s.theta)), P_(std::move(particles)), disc_(comm, box, w, s.skin),
         sys_(comm, helmholtz, poisson, mode_.implicitViscous(), true), partitioner_(comm), timer_(timer), time_(restart.time), steps_(restart.step) {
     MPI_Comm_rank(comm, &rank_);
     MPI_Comm_size(comm, &ranks_);
@@ -178,9 +178,6 @@ private:
   static ConstPointView<Dim, MemSpace> cpoints(const Points& v) { return v; }
   static ConstTensorView<Dim, MemSpace> ctensor(const TensorView<Dim, MemSpace>& v) { return v; }
 
-  static StepMode modeOf(const ProjectionSettings& s, const Particles<Dim>& P) {
-    return {P.hasWalls() ? Boundaries::Walled : Boundaries::Periodic, s.motion, s.theta == 0.0 ? ViscousTerm::Explicit : ViscousTerm::Implicit};
-  }
   /// The constraint's dt/2 tr(grad u grad u) term: zero for fixed particles (div u^{n+1} = 0 where they are).
   double constraintHalfDt() const { return mode_.lagrangian() ? 0.5 * s_.dt : 0.0; }
 
@@ -320,7 +317,7 @@ private:
     if (s_.singular_poisson) removeWeightedMean(P_.p);  // report pressure with zero mean
     // diagnostic: what is left of the constraint the projection imposed (see the class comment)
     disc_.halo().update(P_.u);
-    divergence(P_.u, w_.div);
+    disc_.mirroredDivergence(P_, P_.u, w_.grad_aux, w_.div);
     double dmax = constraintResidualMax(ExecSpace(), nf, constraintHalfDt(), ConstScalarView<MemSpace>(w_.div), ctensor(w_.grad_u));
     MPI_Allreduce(MPI_IN_PLACE, &dmax, 1, MPI_DOUBLE, MPI_MAX, comm_);
     max_speed_ = maxSpeed(comm_, P_.n_owned, P_.u);
@@ -350,13 +347,6 @@ private:
     disc_.velocityGradient(P_, P_.u, w_.grad_u);  // u's ghosts are current since the projection
     shiftVector(ExecSpace(), nf, cpoints(w_.shift), ctensor(w_.grad_u), P_.u);
     applyShift(ExecSpace(), nf, cpoints(w_.shift), P_.x);
-  }
-
-  /// div u on the fluid rows; with walls the trace of the mirrored velocity gradient.
-  void divergence(const Points& u, const ScalarView<MemSpace>& div) {
-    if (!mode_.walled()) return disc_.divergence(P_, u, div);
-    disc_.velocityGradient(P_, u, w_.grad_aux);
-    gradientTrace(ExecSpace(), disc_.numFluid(), ctensor(w_.grad_aux), div);
   }
 
   /// Walls: the velocity rows with the mirror folded in (and its known part), and the pressure

@@ -36,6 +36,11 @@ struct StepMode {
   bool separatePoissonRows() const { return walled() || !lagrangian(); }
 };
 
+/// The step a scene takes: walls if its particles have wall data, theta = 0 the explicit viscous term.
+inline StepMode stepMode(bool walls, Motion motion, double theta) {
+  return {walls ? Boundaries::Walled : Boundaries::Periodic, motion, theta == 0.0 ? ViscousTerm::Explicit : ViscousTerm::Implicit};
+}
+
 /// Why a combination cannot run, naming the deck keys ("" if it can).
 inline std::string unsupported(const StepMode& m) {
   if (m.walled() && !m.implicitViscous()) return "time.theta = 0 (explicit viscous term) is for periodic scenes; walls need theta in [0.5, 1]";
