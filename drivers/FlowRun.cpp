@@ -320,9 +320,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
   // set up: the time steps, the particles (initial or restarted), the solver, the output
   const double dx = c.geometry->spacing();
   const StepPlan plan = stepPlan(s, dx, c.speed);
-  std::vector<std::string> phase_names = projectionPhases();
-  phase_names.push_back("checkpoint");
-  PhaseTimer timer(phase_names);
+  PhaseTimer timer(projectionPhases());
   require(s.checkpoint_every == 0 || !options.output_dir.empty(), "checkpoint.every > 0 needs --output DIR");
   require(s.output_every == 0 || !options.output_dir.empty(), "output.every > 0 needs --output DIR");
   if (!options.output_dir.empty()) makeOutputDirectory(comm, options.output_dir);
@@ -358,6 +356,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
       timer.reset();
       timed_start = MPI_Wtime();
     }
+    if (n == plan.steps) solver.measureDivergenceNextStep();  // the report's diagnostic, for the last step
     solver.step();
     {
       auto t = timer.time("diagnostics");

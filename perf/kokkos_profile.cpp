@@ -24,8 +24,10 @@ struct Profile {
   std::unordered_map<uint64_t, std::pair<std::string, Clock::time_point>> open;
   std::map<std::string, std::pair<double, long>> kernel;  // seconds and calls by label
   uint64_t next_id = 1;
-  std::vector<std::string> regions;     // the open profiling regions (isph's phases)
-  std::string last_kernel, peak_where;  // the last kernel begun; where the peak was
+  std::vector<std::string> regions;  // the open profiling regions (isph's phases)
+  std::vector<Clock::time_point> region_start;
+  std::map<std::string, std::pair<double, long>> region;  // seconds and calls by region path (inclusive)
+  std::string last_kernel, peak_where;                    // the last kernel begun; where the peak was
 
   template <class T> static std::vector<std::pair<T, std::string>> largest(const std::vector<std::pair<T, std::string>>& v, size_t count) {
     auto s = v;
@@ -42,6 +44,10 @@ struct Profile {
     }
     std::fprintf(stderr, "kokkos_profile: %.3f s in kernels; the longest:\n", sum);
     for (const auto& [t, name] : largest(k, 30)) std::fprintf(stderr, "kokkos_profile: %9.3f s  %s\n", t, name.substr(0, 120).c_str());
+    std::vector<std::pair<double, std::string>> r;
+    for (const auto& [path, e] : region) r.push_back({e.first, path + " x" + std::to_string(e.second)});
+    std::fprintf(stderr, "kokkos_profile: the longest regions (inclusive, by path):\n");
+    for (const auto& [t, path] : largest(r, 30)) std::fprintf(stderr, "kokkos_profile: %9.3f s  %s\n", t, path.substr(0, 160).c_str());
     std::vector<std::pair<long long, std::string>> m;
     for (const auto& [name, b] : at_peak)
       if (b > 0) m.push_back({b, name.empty() ? "(no label)" : name});
@@ -93,9 +99,17 @@ void kokkosp_end_parallel_scan(uint64_t id) {
 }
 void kokkosp_push_profile_region(const char* name) {
   profile.regions.emplace_back(name);
+  profile.region_start.push_back(Clock::now());
 }
 void kokkosp_pop_profile_region() {
-  if (!profile.regions.empty()) profile.regions.pop_back();
+  if (profile.regions.empty()) return;
+  std::string path;
+  for (const auto& r : profile.regions) path += (path.empty() ? "" : " > ") + r;
+  auto& e = profile.region[path];
+  e.first += std::chrono::duration<double>(Clock::now() - profile.region_start.back()).count();
+  ++e.second;
+  profile.regions.pop_back();
+  profile.region_start.pop_back();
 }
 void kokkosp_allocate_data(SpaceHandle, const char* label, const void* ptr, uint64_t size) {
   const std::string name(label);

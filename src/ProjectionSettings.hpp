@@ -62,7 +62,8 @@ struct SolverCounts {
 };
 
 inline std::vector<std::string> projectionPhases() {
-  return {"repartition", "migrate", "neighbors", "halo", "correction", "walls", "helmholtz", "poisson", "projection", "advection", "diagnostics", "output"};
+  return {"repartition", "migrate",    "neighbors", "halo",        "correction", "walls",     "helmholtz",
+          "poisson",     "projection", "advection", "diagnostics", "output",     "checkpoint"};
 }
 
 }  // namespace Isph

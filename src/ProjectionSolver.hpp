@@ -36,8 +36,10 @@
 #include <kernels/StepStart.hpp>
 #include <kernels/VelocityCorrection.hpp>
 #include <array>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace Isph {
 
@@ -150,28 +152,25 @@ public:
   const SolverCounts& counts() const { return counts_; }
   bool failed() const { return !failure_.empty(); }
   const std::string& failure() const { return failure_; }
-  /// Solves the last Poisson system again from the same right-hand side and zero guess: the
-  /// largest difference from the first solution relative to its largest value, and whether the
-  /// iteration counts agree (a reproducibility diagnostic; 0 and true on a deterministic build).
+  /// The last Poisson system solved again from a zero guess: the largest difference from the first
+  /// solution relative to its largest value, and whether the iteration counts agree (0 and true if deterministic).
   std::pair<double, bool> reproducePoisson() {
     ColumnsView again("Isph::Projection::reproduce", P_.n_owned, 1);
     const auto st = sys_.solvePoisson(w_.b, again);
     if (s_.singular_poisson) removeWeightedMean(Kokkos::subview(again, Kokkos::ALL(), 0));
-    const auto dm = maxDifference(ExecSpace(), P_.n_owned, again, w_.dp_cols);
-    double d[2] = {dm.first, dm.second};
-    MPI_Allreduce(MPI_IN_PLACE, d, 2, MPI_DOUBLE, MPI_MAX, comm_);
-    return {d[1] > 0.0 ? d[0] / d[1] : d[0], st.iterations == last_poisson_iterations_};
+    return {relativeMaxDifference(comm_, P_.n_owned, again, w_.dp_cols), st.iterations == last_poisson_iterations_};
   }
-  /// The two implicit systems (their hierarchies' levels, for the bandwidth model).
-  const LinearSystems& systems() const { return sys_; }
+  const LinearSystems& systems() const { return sys_; }  ///< the implicit systems (their levels, for the bandwidth model)
   /// Owned particles, owned fluid particles and neighbour pairs of the owned rows, summed over ranks.
   std::array<long long, 3> globalCounts() const {
     std::array<long long, 3> c{P_.n_owned, disc_.numFluid(), static_cast<long long>(disc_.neighbors().numPairs())};
     MPI_Allreduce(MPI_IN_PLACE, c.data(), 3, MPI_LONG_LONG, MPI_SUM, comm_);
     return c;
   }
-  /// Diagnostic: max |div u^{n+1} - dt/2 tr(grad u grad u)| h / |u|_max after the last projection.
+  /// Diagnostic: max |div u^{n+1} - dt/2 tr(grad u grad u)| h / |u|_max after the projection of
+  /// the last step that was asked to measure it (a pass over the pairs: not every step); NaN if none.
   double divergenceAfterProjection() const { return divergence_; }
+  void measureDivergenceNextStep() { measure_divergence_ = true; }
 
 private:
   using Points = PointView<Dim, MemSpace>;
@@ -315,12 +314,13 @@ private:
     disc_.gradient(P_, w_.dp, w_.grad);
     correctVelocity(ExecSpace(), nf, s_.dt / s_.density, w_.ustar_cols, cpoints(w_.grad), P_.u);
     if (s_.singular_poisson) removeWeightedMean(P_.p);  // report pressure with zero mean
-    // diagnostic: what is left of the constraint the projection imposed (see the class comment)
     disc_.halo().update(P_.u);
+    max_speed_ = maxSpeed(comm_, P_.n_owned, P_.u);
+    if (!std::exchange(measure_divergence_, false)) return;
+    // diagnostic: what is left of the constraint the projection imposed (see the class comment)
     disc_.mirroredDivergence(P_, P_.u, w_.grad_aux, w_.div);
     double dmax = constraintResidualMax(ExecSpace(), nf, constraintHalfDt(), ConstScalarView<MemSpace>(w_.div), ctensor(w_.grad_u));
     MPI_Allreduce(MPI_IN_PLACE, &dmax, 1, MPI_DOUBLE, MPI_MAX, comm_);
-    max_speed_ = maxSpeed(comm_, P_.n_owned, P_.u);
     divergence_ = max_speed_ > 0.0 ? dmax * disc_.kernel().h / max_speed_ : 0.0;
   }
 
@@ -387,10 +387,11 @@ private:
   StepWork<Dim> w_;
   MatrixPattern pattern_;
   ScalarView<MemSpace> rows_;  ///< the Laplacian's rows (velocity rows with walls): w_.rows, or the matrices' storage
-  double time_ = 0.0, max_displacement_ = 0.0, divergence_ = 0.0, max_speed_ = 0.0, skin_ = 0.0;
+  double time_ = 0.0, max_displacement_ = 0.0, divergence_ = std::numeric_limits<double>::quiet_NaN(), max_speed_ = 0.0, skin_ = 0.0;
   int steps_ = 0, last_poisson_iterations_ = 0;
   bool force_rebuild_ = true, step_started_ = false, step_completed_ = false;
-  bool check_neighbors_ = false;   ///< the first selection after a rebuild checks for clustering
+  bool check_neighbors_ = false;  ///< the first selection after a rebuild checks for clustering
+  bool measure_divergence_ = false;
   bool geometry_current_ = false;  ///< volumes, corrections and pressure rows are those of the current positions
   SolverCounts counts_;
   std::string failure_;

@@ -73,4 +73,12 @@ template <int Dim> double maxSpeed(MPI_Comm comm, int n, const PointView<Dim, Me
   return std::sqrt(m);
 }
 
+/// max |a - b| / max |b| over the owned rows of all ranks (max |a - b| where b is zero).
+template <class View> double relativeMaxDifference(MPI_Comm comm, int n, const View& a, const View& b) {
+  const auto dm = maxDifference(ExecSpace(), n, a, b);
+  double d[2] = {dm.first, dm.second};
+  MPI_Allreduce(MPI_IN_PLACE, d, 2, MPI_DOUBLE, MPI_MAX, comm);
+  return d[1] > 0.0 ? d[0] / d[1] : d[0];
+}
+
 }  // namespace Isph
