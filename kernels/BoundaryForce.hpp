@@ -24,7 +24,7 @@ void addBoundaryForce(const ExecSpace& space, const Neighborhood<Dim, typename E
         double s[Dim] = {}, weight = 0.0, beta = 0.0, uw[Dim] = {};
         nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
           if (kind(j) == 0 || slip(j) < 0.0) return;
-          const double c = -w.derivative(rn) / rn * volume(j);  // (c_j - c_i) = -1 for a wall neighbour
+          const double c = -w.derivativeOverR(rn) * volume(j);  // (c_j - c_i) = -1 for a wall neighbour
           for (int d = 0; d < Dim; ++d) s[d] += c * r[d];
           const double a = Math::abs(w.derivative(rn)) * volume(j);
           weight += a;

@@ -27,7 +27,7 @@ void addConvectionRows(const ExecSpace& space, const Neighborhood<Dim, typename 
         nb.forPairs(i, [&](size_t k, int j, const double(&r)[Dim], double rn) {
           double c = 0.0;  // grad W_ij = W'(r) r / |r|
           for (int d = 0; d < Dim; ++d) c += aG[d] * r[d];
-          c *= scale * w.derivative(rn) / rn * volume(j);
+          c *= scale * w.derivativeOverR(rn) * volume(j);
           rows(k) += c;
           sum += c;
         });

@@ -13,7 +13,7 @@ void correctedDivergence(const ExecSpace& space, const Neighborhood<Dim, typenam
       "Isph::CorrectedDivergence", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
         double s[Dim][Dim] = {};  // s[c][n] = sum_j (u_j - u_i)^c W'/r r^n V_j
         nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
-          const double f = w.derivative(rn) / rn * volume(j);
+          const double f = w.derivativeOverR(rn) * volume(j);
           for (int c = 0; c < Dim; ++c)
             for (int n = 0; n < Dim; ++n) s[c][n] += (u(j, c) - u(i, c)) * f * r[n];
         });

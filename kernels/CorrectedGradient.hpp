@@ -11,7 +11,7 @@ KOKKOS_INLINE_FUNCTION void correctedGradientAt(const Neighborhood<Dim, MemSpace
                                                 const ConstTensorView<Dim, MemSpace>& G, const Field& f, int i, double (&g)[Dim]) {
   double s[Dim] = {};
   nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
-    const double c = (f(j) - f(i)) * w.derivative(rn) / rn * volume(j);
+    const double c = (f(j) - f(i)) * w.derivativeOverR(rn) * volume(j);
     for (int d = 0; d < Dim; ++d) s[d] += c * r[d];
   });
   for (int m = 0; m < Dim; ++m) {

@@ -10,13 +10,13 @@
 namespace Isph {
 
 namespace Detail {
-/// s_ij = L_i : e_ij (x) grad W_ij = W'(r) e^T L_i e.
+/// s_ij / r with s_ij = L_i : e_ij (x) grad W_ij = W'(r) e^T L_i e: (W'/r) r^T L_i r / r^2.
 template <int Dim, class MemSpace, class Kernel>
-KOKKOS_INLINE_FUNCTION double laplacianPairWeight(const ConstTensorView<Dim, MemSpace>& L, const Kernel& w, int i, const double (&r)[Dim], double rn) {
+KOKKOS_INLINE_FUNCTION double laplacianPairWeightOverR(const ConstTensorView<Dim, MemSpace>& L, const Kernel& w, int i, const double (&r)[Dim], double rn) {
   double q = 0.0;
   for (int a = 0; a < Dim; ++a)
     for (int b = 0; b < Dim; ++b) q += r[a] * L(i, a, b) * r[b];
-  return w.derivative(rn) * q / (rn * rn);
+  return w.derivativeOverR(rn) * q / (rn * rn);
 }
 }  // namespace Detail
 
@@ -34,7 +34,7 @@ void correctedLaplacian(const ExecSpace& space, const Neighborhood<Dim, typename
         nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
           double eg = 0.0;
           for (int d = 0; d < Dim; ++d) eg += r[d] * g[d];
-          sum += Detail::laplacianPairWeight<Dim, Mem>(L, w, i, r, rn) * ((f(i) - f(j)) - eg) / rn * volume(j);
+          sum += Detail::laplacianPairWeightOverR<Dim, Mem>(L, w, i, r, rn) * ((f(i) - f(j)) - eg) * volume(j);
         });
         lap(i) = 2.0 * sum;
       });
@@ -60,7 +60,7 @@ KOKKOS_INLINE_FUNCTION void laplacianRow(const Neighborhood<Dim, MemSpace>& nb, 
     double a = 0.0;
     if (r2 > 0.0) {  // -2 s_ij V_j / r from (f_i - f_j)/r, and -(B . grad W_ij) V_j from -e . grad f_i
       const double rn = Math::sqrt(r2);
-      a = -2.0 * laplacianPairWeight<Dim, MemSpace>(L, w, i, r, rn) * volume(j) / rn - Br * w.derivative(rn) / rn * volume(j);
+      a = -2.0 * laplacianPairWeightOverR<Dim, MemSpace>(L, w, i, r, rn) * volume(j) - Br * w.derivativeOverR(rn) * volume(j);
     }
     coeff(k) = a;
     row_sum += a;
@@ -81,7 +81,7 @@ void laplacianCoefficients(const ExecSpace& space, const Neighborhood<Dim, typen
         // b_i = 2 sum_j s_ij V_j e_ij: how the row sees grad f_i
         double b[Dim] = {};
         nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
-          const double c = 2.0 * Detail::laplacianPairWeight<Dim, Mem>(L, w, i, r, rn) * volume(j) / rn;
+          const double c = 2.0 * Detail::laplacianPairWeightOverR<Dim, Mem>(L, w, i, r, rn) * volume(j);
           for (int d = 0; d < Dim; ++d) b[d] += c * r[d];
         });
         double B[Dim];  // G_i^T b_i

@@ -15,7 +15,7 @@ void computeGradientCorrection(const ExecSpace& space, const Neighborhood<Dim, t
       "Isph::GradientCorrection", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
         double b[Dim][Dim] = {};
         nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
-          const double f = -w.derivative(rn) / rn * volume(j);  // grad W = W'/r r
+          const double f = -w.derivativeOverR(rn) * volume(j);  // grad W = W'/r r
           for (int m = 0; m < Dim; ++m)
             for (int n = 0; n < Dim; ++n) b[m][n] += f * r[m] * r[n];
         });

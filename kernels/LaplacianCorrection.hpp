@@ -76,7 +76,7 @@ template <int Dim> struct CorrectionMoments {
 
   template <class Kernel> KOKKOS_INLINE_FUNCTION void add(const Kernel& w, const double (&r)[Dim], double rn, double volume) {
     constexpr Tables t{};
-    const double f = w.derivative(rn) / rn * volume, g = f / (rn * rn);
+    const double f = w.derivativeOverR(rn) * volume, g = f / (rn * rn);
     double s[S];
     for (int p = 0; p < S; ++p) {
       int m, n;

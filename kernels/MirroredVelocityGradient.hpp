@@ -19,7 +19,7 @@ KOKKOS_INLINE_FUNCTION void mirroredMoments(const Neighborhood<Dim, MemSpace>& n
                                             const ConstScalarView<MemSpace>& volume, const ConstPointView<Dim, MemSpace>& u,
                                             const ConstPointView<Dim, MemSpace>& v, int i, double (&s)[Dim][Dim], double (&t)[Dim][Dim]) {
   nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
-    const double wv = w.derivative(rn) / rn * volume(j);
+    const double wv = w.derivativeOverR(rn) * volume(j);
     double gamma = 1.0;
     if (kind(j) != 0) {
       double nr = 0.0;

@@ -15,7 +15,7 @@ void standardDivergence(const ExecSpace& space, const Neighborhood<Dim, typename
         nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
           double ur = 0.0;
           for (int d = 0; d < Dim; ++d) ur += (u(j, d) - u(i, d)) * r[d];
-          s += ur * w.derivative(rn) / rn * volume(j);
+          s += ur * w.derivativeOverR(rn) * volume(j);
         });
         div(i) = s;
       });

@@ -13,7 +13,7 @@ void standardGradient(const ExecSpace& space, const Neighborhood<Dim, typename E
       "Isph::StandardGradient", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
         double s[Dim] = {};
         nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
-          const double c = (f(j) - f(i)) * w.derivative(rn) / rn * volume(j);
+          const double c = (f(j) - f(i)) * w.derivativeOverR(rn) * volume(j);
           for (int d = 0; d < Dim; ++d) s[d] += c * r[d];
         });
         for (int d = 0; d < Dim; ++d) grad(i, d) = s[d];

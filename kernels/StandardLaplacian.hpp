@@ -13,7 +13,7 @@ void standardLaplacian(const ExecSpace& space, const Neighborhood<Dim, typename 
   Kokkos::parallel_for(
       "Isph::StandardLaplacian", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
         double s = 0.0;
-        nb.forPairs(i, [&](size_t, int j, const double(&)[Dim], double rn) { s += (f(i) - f(j)) * w.derivative(rn) / rn * volume(j); });
+        nb.forPairs(i, [&](size_t, int j, const double(&)[Dim], double rn) { s += (f(i) - f(j)) * w.derivativeOverR(rn) * volume(j); });
         lap(i) = 2.0 * s;
       });
 }
