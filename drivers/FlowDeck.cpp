@@ -51,6 +51,10 @@ Teuchos::ParameterList solverDefaults(const std::string& solver, int krylov_bloc
            "in [0, 1): > 0 builds the preconditioner on the matrix without the entries weaker than filter times their row's strongest "
            "off-diagonal (lumped onto the diagonal): a sparser hierarchy, cheaper to set up and apply, for the Krylov solver on the "
            "full matrix");
+  p.sublist("preconditioner")
+      .set("refresh_every", 1,
+           ">= 1: under reuse refresh, the hierarchy is refreshed every this many solves and applied as it is in between (a "
+           "preconditioner a step or two old; > 1 needs filter > 0, whose matrix the hierarchy keeps)");
   Teuchos::ParameterList& b = p.sublist("Belos");
   b.set("Convergence Tolerance", 1e-10);
   b.set("Maximum Iterations", 500);

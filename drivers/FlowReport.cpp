@@ -50,6 +50,8 @@ void reportBody(YamlNode& r, const RunSummary& s, bool fom) {
     sv["iterations"]["max"] = its->max;
     sv["preconditioner"] = its == &s.helmholtz ? s.helmholtz_preconditioner : s.poisson_preconditioner;
     sv["preconditioner_setup_s"] = its->setup_s;
+    sv["preconditioner_builds"] = its->builds;  // the other solves refreshed it or applied it as it was
+    sv["preconditioner_refreshes"] = its->refreshes;
     sv["solve_s"] = its->solve_s;
   }
   r["memory"]["estimated_peak_bytes_per_rank"] = s.memory_estimate;

@@ -33,7 +33,8 @@ struct SystemSettings {
   KrylovSolver solver = KrylovSolver::GMRES;
   PreconditionerReuse reuse = PreconditionerReuse::Keep;
   PreconditionerType type = PreconditionerType::Amg;
-  double filter = 0.0;  ///< > 0: the preconditioner is built on A without its entries weaker than filter times their row's strongest off-diagonal (lumped)
+  double filter = 0.0;    ///< > 0: the preconditioner is built on A without its entries weaker than filter times their row's strongest off-diagonal (lumped)
+  int refresh_every = 1;  ///< reuse refresh: the solves between refreshes (> 1 only with filter > 0: the hierarchy keeps its matrix)
   Teuchos::ParameterList belos, muelu;  ///< passed to the libraries as given (Chebyshev: MueLu on one level)
 };
 
@@ -42,7 +43,7 @@ const Choices<PreconditionerType>& preconditionerTypes();
 const Choices<PreconditionerReuse>& preconditionerReuses();
 
 /// Reads `p` (solver: GMRES|CG, preconditioner.reuse: keep|refresh|rebuild, preconditioner.type:
-/// amg|chebyshev (absent: amg), preconditioner.filter in [0, 1) (absent: 0), Belos, MueLu) of
+/// amg|chebyshev (absent: amg), preconditioner.filter in [0, 1) (absent: 0), preconditioner.refresh_every >= 1, Belos, MueLu) of
 /// system `name`; throws std::invalid_argument naming the key `solver.NAME....` and its options.
 SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterList& p);
 
@@ -50,7 +51,8 @@ struct SolveStats {
   int iterations = 0;
   double achieved_tolerance = 0.0;
   bool converged = true;
-  double setup_seconds = 0.0;  ///< preconditioner build or refresh
+  double setup_seconds = 0.0;                                             ///< preconditioner build or refresh
+  enum class Setup { Applied, Refreshed, Built } setup = Setup::Applied;  ///< what the solve did to its preconditioner first
   double solve_seconds = 0.0;
   std::string message;  ///< why a solve failed, when a library said so
 };
@@ -60,7 +62,10 @@ struct IterationCount {
   int min = 1 << 30, max = 0;
   long long sum = 0, count = 0;
   double setup_s = 0.0, solve_s = 0.0;
+  long long builds = 0, refreshes = 0;  ///< of the preconditioner (the other solves applied it as it was)
   void add(const SolveStats& s) {
+    builds += s.setup == SolveStats::Setup::Built;
+    refreshes += s.setup == SolveStats::Setup::Refreshed;
     min = std::min(min, s.iterations);
     max = std::max(max, s.iterations);
     sum += s.iterations;
@@ -69,9 +74,10 @@ struct IterationCount {
     solve_s += s.solve_seconds;
   }
   double mean() const { return count ? static_cast<double>(sum) / count : 0.0; }
-  std::vector<double> values() const { return {double(min), double(max), double(sum), double(count), setup_s, solve_s}; }
+  std::vector<double> values() const { return {double(min), double(max), double(sum), double(count), setup_s, solve_s, double(builds), double(refreshes)}; }
   void setValues(const std::vector<double>& v) {
-    if (v.size() != 6) return;
+    if (v.size() != 6 && v.size() != 8) return;  // 6: a checkpoint from before the build counts
+    if (v.size() == 8) builds = static_cast<long long>(v[6]), refreshes = static_cast<long long>(v[7]);
     min = static_cast<int>(v[0]);
     max = static_cast<int>(v[1]);
     sum = static_cast<long long>(v[2]);
@@ -103,11 +109,13 @@ public:
   LinearSystems& operator=(const LinearSystems&) = delete;
 
   /// Lets go of the matrices and preconditioners (before a neighbour rebuild, so that the old
-  /// and the new ones never coexist); setColumns() and setPattern() must follow.
+  /// and the new ones never coexist; a refreshed hierarchy on a filtered matrix of its own is
+  /// kept until setColumns() sees the rows); setColumns() and setPattern() must follow.
   void release();
   /// New columns (after a neighbour rebuild): maps and Import (from the known ghost owners, no
-  /// directory lookup); the next solves build fresh preconditioners. `null_space`: how a
-  /// singular (fully periodic) Poisson system is made solvable.
+  /// directory lookup); the next solves build fresh preconditioners, except a kept hierarchy
+  /// when the rows are the same as before (one rank; no particle migrated), which is refreshed.
+  /// `null_space`: how a singular (fully periodic) Poisson system is made solvable.
   void setColumns(const MatrixColumns& columns, const ColumnsView& coordinates, const NullSpaceTreatment& null_space);
   /// A new pattern on the current columns (every step: the pairs within the support): graph and
   /// matrices, their values' storage reused; the preconditioners are kept, refreshed or rebuilt

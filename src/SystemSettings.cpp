@@ -43,6 +43,15 @@ SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterL
       throw std::invalid_argument("solver." + name + ".preconditioner.filter is " + std::to_string(s.filter) +
                                   ": it must be in [0, 1) (0: the preconditioner on the matrix itself)");
   }
+  const Teuchos::ParameterList& pre = p.sublist("preconditioner");
+  if (pre.isParameter("refresh_every")) {
+    s.refresh_every = pre.get<int>("refresh_every");
+    const std::string key = "solver." + name + ".preconditioner.refresh_every is " + std::to_string(s.refresh_every);
+    if (s.refresh_every < 1) throw std::invalid_argument(key + ": it must be >= 1 (1: a refresh before every solve)");
+    if (s.refresh_every > 1 && !(s.filter > 0.0 && s.reuse == PreconditionerReuse::Refresh))
+      throw std::invalid_argument(key + ": > 1 needs preconditioner.reuse refresh and preconditioner.filter > 0 (the hierarchy applied between refreshes "
+                                        "keeps the filtered matrix it was built on; the full matrix's storage is refilled every step)");
+  }
   if (s.type == PreconditionerType::Chebyshev) {  // MueLu's one level is its "coarse" solver: a Chebyshev smoother
     s.muelu.set("max levels", 1);
     s.muelu.set("coarse: type", std::string("CHEBYSHEV"));

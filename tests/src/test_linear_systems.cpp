@@ -211,3 +211,89 @@ TEST(LinearSystems, PreconditionerOnTheFilteredMatrixSolvesTheFullOne) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank == 0) std::printf("  poisson iterations: %d on the matrix, %d on the filtered matrix\n", a.poisson_iterations, b.poisson_iterations);
 }
+
+namespace {
+/// A perturbed lattice's Laplacian as the Poisson system of `sys` (columns and pattern set
+/// after release(), as a neighbour rebuild does), solved for the right-hand side -L sin(x)
+/// cos(2y); the solution (mean removed) by global id.
+struct PoissonRun {
+  SolveStats stats;
+  std::map<GO, double> by_gid;
+};
+PoissonRun rebuildAndSolve(MPI_Comm comm, LinearSystems& sys, Particles<2>& P, const Box<2>& box, double dx) {
+  Discretization<2, WendlandC2<2>> disc(comm, box, WendlandC2<2>(1.5 * dx), 0.0);
+  sys.release();
+  disc.rebuild(P);
+  disc.refresh(P);
+  const int n = P.n_owned;
+  ColumnsView coords("Isph::Test::coords", n, 2), b("Isph::Test::b", n, 1), sol("Isph::Test::sol", n, 1);
+  NullSpaceTreatment ns;
+  ns.kind = NullSpaceTreatment::Kind::Pin;
+  auto g = host(P.gid);
+  for (int i = 0; i < n; ++i)
+    if (g(i) == 0) ns.pin_row = i;
+  sys.setColumns(disc.columns(), coords, ns);
+  MatrixPattern pattern;
+  fillMatrixPattern(disc.columns(), disc.neighbors(), pattern);
+  sys.setPattern(pattern);
+  ScalarView<MemSpace> rows("Isph::Test::rows", disc.neighbors().numPairs()), f("Isph::Test::f", P.size()), lap("Isph::Test::lap", n);
+  disc.laplacianRows(P, rows);
+  sys.fillPoisson(rows);
+  const auto x = P.x;
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<ExecSpace>(0, P.size()), KOKKOS_LAMBDA(int i) { f(i) = Kokkos::Experimental::sin(x(i, 0)) * Kokkos::Experimental::cos(2.0 * x(i, 1)); });
+  disc.laplacian(P, f, lap);
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) { b(i, 0) = -lap(i); });
+  PoissonRun out;
+  out.stats = sys.solvePoisson(b, sol);
+  auto hs = host(sol);
+  double local[2] = {0.0, double(n)}, sum[2];
+  for (int i = 0; i < n; ++i) local[0] += hs(i, 0);
+  MPI_Allreduce(local, sum, 2, MPI_DOUBLE, MPI_SUM, comm);
+  for (int i = 0; i < n; ++i) out.by_gid[g(i)] = hs(i, 0) - sum[0] / sum[1];
+  return out;
+}
+
+double maxDifference(MPI_Comm comm, const PoissonRun& a, const PoissonRun& b) {
+  double worst = 0.0;
+  for (const auto& kv : a.by_gid) worst = std::max(worst, std::abs(kv.second - b.by_gid.at(kv.first)));
+  MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_DOUBLE, MPI_MAX, comm);
+  return worst;
+}
+}  // namespace
+
+TEST(LinearSystems, FilteredHierarchyOutlivesARebuildOnTheSameRows) {
+  // preconditioner.refresh_every 2 on a filtered matrix: built, applied as it is, then (after
+  // the particles moved and the list, columns and pattern were rebuilt on the same rows)
+  // refreshed, not rebuilt; new rows build a new one. Each solve gives what a fresh
+  // hierarchy gives, to the solver's tolerance.
+  MPI_Comm comm = MPI_COMM_WORLD;
+  const int m = 40;
+  const double L = 2.0 * M_PI, dx = L / m;
+  const Box<2> box{{0.0, 0.0}, {L, L}, {true, true}};
+  auto P = IsphTest::partitionedLattice<2>(comm, box, {m, m}, 0.2);
+  Teuchos::ParameterList poisson = systemParams("GMRES");
+  poisson.sublist("preconditioner").set("filter", 0.2);
+  poisson.sublist("preconditioner").set("refresh_every", 2);
+  LinearSystems sys(comm, systemParams("GMRES"), poisson, false);
+  using S = SolveStats::Setup;
+  EXPECT_EQ(rebuildAndSolve(comm, sys, P, box, dx).stats.setup, S::Built);
+  EXPECT_EQ(rebuildAndSolve(comm, sys, P, box, dx).stats.setup, S::Applied) << "refresh_every 2: the second solve applies it as it is";
+  const auto x = P.x;
+  Kokkos::parallel_for(  // a smooth displacement of 0.1 dx that keeps every particle in the box
+      Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i) {
+        const double a = x(i, 0), c = x(i, 1);
+        x(i, 0) = a + 0.1 * dx * Kokkos::Experimental::sin(a) * Kokkos::Experimental::cos(c);
+        x(i, 1) = c + 0.1 * dx * Kokkos::Experimental::sin(c) * Kokkos::Experimental::cos(a);
+      });
+  const PoissonRun moved = rebuildAndSolve(comm, sys, P, box, dx);
+  EXPECT_EQ(moved.stats.setup, S::Refreshed) << "same rows: the kept hierarchy is refreshed on the new matrix";
+  EXPECT_TRUE(moved.stats.converged);
+  LinearSystems fresh(comm, systemParams("GMRES"), poisson, false);
+  const PoissonRun reference = rebuildAndSolve(comm, fresh, P, box, dx);
+  EXPECT_EQ(reference.stats.setup, S::Built);
+  EXPECT_LT(maxDifference(comm, moved, reference), 1e-8);
+  auto Q = IsphTest::partitionedLattice<2>(comm, box, {m + 2, m + 2}, 0.2);
+  EXPECT_EQ(rebuildAndSolve(comm, sys, Q, box, L / (m + 2)).stats.setup, S::Built) << "new rows: a new hierarchy";
+}

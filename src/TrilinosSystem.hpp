@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \brief One implicit system on Trilinos: its Tpetra matrix, the matrix its preconditioner is
+/// built on, the MueLu hierarchy (built, refreshed or applied as it is) and the Belos solver.
+/// Private to src/LinearSystems.cpp (the only translation unit that pays for these headers).
+#include "LinearSystems.hpp"
+#include <BelosLinearProblem.hpp>
+#include <BelosSolverFactory.hpp>
+#include <BelosSolverFactory_Tpetra.hpp>
+#include <BelosTpetraAdapter.hpp>
+#include <MueLu_CreateTpetraPreconditioner.hpp>
+#include <MueLu_Hierarchy.hpp>
+#include <MueLu_Level.hpp>
+#include <MueLu_TpetraOperator.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Import.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_MultiVector.hpp>
+#include <string>
+#include <type_traits>
+
+namespace Isph::Trilinos {
+using SC = double;
+using LO = int;
+using NO = Tpetra::Map<>::node_type;
+using map_t = Tpetra::Map<LO, GO, NO>;
+using graph_t = Tpetra::CrsGraph<LO, GO, NO>;
+using matrix_t = Tpetra::CrsMatrix<SC, LO, GO, NO>;
+using mv_t = Tpetra::MultiVector<SC, LO, GO, NO>;
+using op_t = Tpetra::Operator<SC, LO, GO, NO>;
+using import_t = Tpetra::Import<LO, GO, NO>;
+using prec_t = MueLu::TpetraOperator<SC, LO, GO, NO>;
+using problem_t = Belos::LinearProblem<SC, mv_t, op_t>;
+using solver_t = Belos::SolverManager<SC, mv_t, op_t>;
+static_assert(std::is_same<GO, map_t::global_ordinal_type>::value, "particle ids are Tpetra's global ordinals");
+static_assert(std::is_same<MemSpace, map_t::device_type::memory_space>::value, "particle Views live where Tpetra's do");
+
+/// Copies between our Views and a MultiVector's own storage, as a kernel (not a deep_copy).
+inline void copyIn(const ColumnsView& from, mv_t& to) {
+  auto v = to.getLocalViewDevice(Tpetra::Access::OverwriteAll);
+  const int n = static_cast<int>(from.extent(0)), m = static_cast<int>(from.extent(1));
+  Kokkos::parallel_for(
+      "Isph::LinearSystems::copyIn", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+        for (int c = 0; c < m; ++c) v(i, c) = from(i, c);
+      });
+}
+inline void copyOut(const mv_t& from, const ColumnsView& to) {
+  auto v = from.getLocalViewDevice(Tpetra::Access::ReadOnly);
+  const int n = static_cast<int>(to.extent(0)), m = static_cast<int>(to.extent(1));
+  Kokkos::parallel_for(
+      "Isph::LinearSystems::copyOut", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+        for (int c = 0; c < m; ++c) to(i, c) = v(i, c);
+      });
+}
+
+struct System {
+  std::string name;
+  SystemSettings settings;
+  Teuchos::RCP<Teuchos::ParameterList> belos, muelu;
+  Teuchos::RCP<matrix_t> A;
+  Teuchos::RCP<matrix_t> A_prec;  ///< what M is built on: A without its weak entries (settings.filter), or null (A)
+  Kokkos::View<size_t*, MemSpace> filtered_offset;
+  Kokkos::View<int*, MemSpace> filtered_column;
+  Kokkos::View<double*, MemSpace> filtered_value;
+  Teuchos::RCP<prec_t> M;
+  Teuchos::RCP<problem_t> problem;
+  Teuchos::RCP<solver_t> solver;
+  Teuchos::RCP<mv_t> x, b;
+  bool new_maps = true;   ///< a rebuild since the last solve: a new hierarchy
+  int since_refresh = 0;  ///< solves since M was built or refreshed
+  double scale = 1.0;     ///< A holds the system divided by this: the right-hand side is too, apply() multiplies
+
+  System(const std::string& n, const Teuchos::ParameterList& p)
+      : name(n), settings(systemSettings(n, p)), belos(Teuchos::rcp(new Teuchos::ParameterList(settings.belos))),
+        muelu(Teuchos::rcp(new Teuchos::ParameterList(settings.muelu))) {}
+
+  /// A kept hierarchy holds the matrix it was built on (maybe this step's): the next one needs
+  /// its own storage.
+  bool holdsMatrix() const { return settings.reuse == PreconditionerReuse::Keep; }
+  /// M is built on a matrix of its own (filter) and refreshed: it can outlive a neighbour
+  /// rebuild that leaves the rows where they were (the next refresh puts it on the new matrix).
+  bool survivesRebuild() const { return settings.filter > 0.0 && settings.reuse == PreconditionerReuse::Refresh; }
+  /// The next solve builds or refreshes M (else it applies M as it is: refresh_every).
+  bool refreshDue() const { return M.is_null() || new_maps || settings.reuse != PreconditionerReuse::Refresh || since_refresh + 1 >= settings.refresh_every; }
+
+  /// A on a new graph with its values in `values`.
+  void setMatrix(const Teuchos::RCP<const graph_t>& graph, const matrix_t::local_matrix_device_type::values_type& values) {
+    A = Teuchos::rcp(new matrix_t(graph, values));
+    A->fillComplete();
+    problem = Teuchos::null;
+  }
+
+  /// A Trilinos exception (a breakdown in MueLu's setup or Belos) is a failed solve, reported
+  /// with its message, not a crash.
+  SolveStats solve(const ColumnsView& rhs, const ColumnsView& guess, const Teuchos::RCP<mv_t>& coordinates) {
+    try {
+      return trySolve(rhs, guess, coordinates);
+    } catch (const std::exception& e) {
+      SolveStats s;
+      s.converged = false;
+      std::string what = e.what();
+      const auto last = what.find_last_of('\n', what.find_last_not_of("\n "));
+      s.message = what.substr(last == std::string::npos ? 0 : last + 1, 300);
+      M = Teuchos::null;  // rebuilt at the next solve
+      problem = Teuchos::null;
+      return s;
+    }
+  }
+
+  SolveStats trySolve(const ColumnsView& rhs, const ColumnsView& guess, const Teuchos::RCP<mv_t>& coordinates) {
+    SolveStats s;
+    const int m = static_cast<int>(rhs.extent(1));
+    if (b.is_null() || static_cast<int>(b->getNumVectors()) != m) {
+      b = Teuchos::rcp(new mv_t(A->getRowMap(), m, false));
+      x = Teuchos::rcp(new mv_t(A->getRowMap(), m, false));
+      problem = Teuchos::null;
+    }
+    copyIn(rhs, *b);
+    if (scale != 1.0) b->scale(1.0 / scale);
+    copyIn(guess, *x);
+    double t = MPI_Wtime();
+    // a new hierarchy after a rebuild (new maps); between rebuilds each step has a new pattern
+    // (the pairs within the support): keep the hierarchy, refresh it on the new A, or rebuild it
+    const Teuchos::RCP<matrix_t> B = A_prec.is_null() ? A : A_prec;
+    const bool refresh = refreshDue();
+    if (M.is_null() || new_maps || settings.reuse == PreconditionerReuse::Rebuild) {
+      Teuchos::ParameterList ml(*muelu);
+      ml.sublist("user data").set("Coordinates", coordinates);
+      M = MueLu::CreateTpetraPreconditioner(Teuchos::rcp_implicit_cast<op_t>(B), ml);
+      problem = Teuchos::null;
+      s.setup = SolveStats::Setup::Built;
+    } else if (settings.reuse == PreconditionerReuse::Refresh && refresh) {  // the values change every step, the pattern too if particles move
+      MueLu::ReuseTpetraPreconditioner(B, *M);
+      s.setup = SolveStats::Setup::Refreshed;
+    }
+    since_refresh = refresh ? 0 : since_refresh + 1;
+    new_maps = false;
+    Kokkos::fence();
+    s.setup_seconds = MPI_Wtime() - t;
+    t = MPI_Wtime();
+    if (problem.is_null()) {
+      problem = Teuchos::rcp(new problem_t(A, x, b));
+      problem->setRightPrec(M);
+      if (solver.is_null()) solver = Belos::SolverFactory<SC, mv_t, op_t>().create(choiceName(settings.solver, krylovSolvers()), belos);
+    }
+    problem->setProblem(x, b);
+    solver->setProblem(problem);
+    const Belos::ReturnType ret = solver->solve();
+    s.iterations = solver->getNumIters();
+    s.achieved_tolerance = solver->achievedTol();
+    s.converged = ret == Belos::Converged;
+    copyOut(*x, guess);
+    Kokkos::fence();
+    s.solve_seconds = MPI_Wtime() - t;
+    return s;
+  }
+};
+}  // namespace Isph::Trilinos
