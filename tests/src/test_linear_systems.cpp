@@ -241,7 +241,8 @@ PoissonRun rebuildAndSolve(MPI_Comm comm, LinearSystems& sys, Particles<2>& P, c
   sys.fillPoisson(rows);
   const auto x = P.x;
   Kokkos::parallel_for(
-      Kokkos::RangePolicy<ExecSpace>(0, P.size()), KOKKOS_LAMBDA(int i) { f(i) = Kokkos::Experimental::sin(x(i, 0)) * Kokkos::Experimental::cos(2.0 * x(i, 1)); });
+      Kokkos::RangePolicy<ExecSpace>(0, P.size()),
+      KOKKOS_LAMBDA(int i) { f(i) = Kokkos::Experimental::sin(x(i, 0)) * Kokkos::Experimental::cos(2.0 * x(i, 1)); });
   disc.laplacian(P, f, lap);
   Kokkos::parallel_for(
       Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) { b(i, 0) = -lap(i); });
