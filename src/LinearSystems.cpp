@@ -42,7 +42,7 @@ void LinearSystems::release() {
     s->b = s->x = Teuchos::null;
     s->solver = Teuchos::null;
     s->problem = Teuchos::null;
-    if (!s->survivesRebuild()) s->M = Teuchos::null;
+    s->M = Teuchos::null;
     s->A = s->A_prec = Teuchos::null;
   }
   I.graph = Teuchos::null;
@@ -59,13 +59,7 @@ void LinearSystems::setColumns(const MatrixColumns& columns, const ColumnsView& 
   const int n = columns.n_rows;
   Kokkos::View<const GO*, map_t::device_type> owned(columns.column_gids.data(), n);
   Kokkos::View<const GO*, map_t::device_type> cols(columns.column_gids.data(), n + columns.n_remote);
-  auto rows = Teuchos::rcp(new map_t(INV, owned, 0, I.tcomm));
-  const bool same_rows = !I.row_map.is_null() && I.row_map->isSameAs(*rows);  // collective
-  if (!same_rows) I.row_map = rows;
-  for (System* s : {&I.helmholtz, &I.poisson}) {
-    s->new_maps = !same_rows || s->M.is_null();
-    if (s->new_maps) s->M = Teuchos::null;
-  }
+  I.row_map = Teuchos::rcp(new map_t(INV, owned, 0, I.tcomm));
   I.col_map = Teuchos::rcp(new map_t(INV, cols, 0, I.tcomm));
   // the halo knows every ghost's owner: the Import needs no directory lookup
   auto owners = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), columns.remote_owner);

@@ -109,13 +109,11 @@ public:
   LinearSystems& operator=(const LinearSystems&) = delete;
 
   /// Lets go of the matrices and preconditioners (before a neighbour rebuild, so that the old
-  /// and the new ones never coexist; a refreshed hierarchy on a filtered matrix of its own is
-  /// kept until setColumns() sees the rows); setColumns() and setPattern() must follow.
+  /// and the new ones never coexist); setColumns() and setPattern() must follow.
   void release();
   /// New columns (after a neighbour rebuild): maps and Import (from the known ghost owners, no
-  /// directory lookup); the next solves build fresh preconditioners, except a kept hierarchy
-  /// when the rows are the same as before (one rank; no particle migrated), which is refreshed.
-  /// `null_space`: how a singular (fully periodic) Poisson system is made solvable.
+  /// directory lookup); the next solves build fresh preconditioners. `null_space`: how a
+  /// singular (fully periodic) Poisson system is made solvable.
   void setColumns(const MatrixColumns& columns, const ColumnsView& coordinates, const NullSpaceTreatment& null_space);
   /// A new pattern on the current columns (every step: the pairs within the support): graph and
   /// matrices, their values' storage reused; the preconditioners are kept, refreshed or rebuilt

@@ -77,9 +77,6 @@ struct System {
   /// A kept hierarchy holds the matrix it was built on (maybe this step's): the next one needs
   /// its own storage.
   bool holdsMatrix() const { return settings.reuse == PreconditionerReuse::Keep; }
-  /// M is built on a matrix of its own (filter) and refreshed: it can outlive a neighbour
-  /// rebuild that leaves the rows where they were (the next refresh puts it on the new matrix).
-  bool survivesRebuild() const { return settings.filter > 0.0 && settings.reuse == PreconditionerReuse::Refresh; }
   /// The next solve builds or refreshes M (else it applies M as it is: refresh_every).
   bool refreshDue() const { return M.is_null() || new_maps || settings.reuse != PreconditionerReuse::Refresh || since_refresh + 1 >= settings.refresh_every; }
 

@@ -213,17 +213,21 @@ TEST(LinearSystems, PreconditionerOnTheFilteredMatrixSolvesTheFullOne) {
 }
 
 namespace {
-/// A perturbed lattice's Laplacian as the Poisson system of `sys` (columns and pattern set
-/// after release(), as a neighbour rebuild does), solved for the right-hand side -L sin(x)
-/// cos(2y); the solution (mean removed) by global id.
+/// The Laplacian of `disc`'s pairs where the particles are now as the Poisson system of `sys`
+/// (after a neighbour rebuild: new columns first; else a new pattern on the same columns, as
+/// each step selects its pairs), solved for the right-hand side -L sin(x) cos(2y); the
+/// solution (mean removed) by global id.
 struct PoissonRun {
   SolveStats stats;
   std::map<GO, double> by_gid;
 };
-PoissonRun rebuildAndSolve(MPI_Comm comm, LinearSystems& sys, Particles<2>& P, const Box<2>& box, double dx) {
-  Discretization<2, WendlandC2<2>> disc(comm, box, WendlandC2<2>(1.5 * dx), 0.0);
-  sys.release();
-  disc.rebuild(P);
+PoissonRun solveHere(MPI_Comm comm, LinearSystems& sys, Discretization<2, WendlandC2<2>>& disc, Particles<2>& P, bool rebuild) {
+  if (rebuild) {
+    sys.release();
+    disc.rebuild(P);
+  } else {
+    disc.select(P);
+  }
   disc.refresh(P);
   const int n = P.n_owned;
   ColumnsView coords("Isph::Test::coords", n, 2), b("Isph::Test::b", n, 1), sol("Isph::Test::sol", n, 1);
@@ -232,7 +236,7 @@ PoissonRun rebuildAndSolve(MPI_Comm comm, LinearSystems& sys, Particles<2>& P, c
   auto g = host(P.gid);
   for (int i = 0; i < n; ++i)
     if (g(i) == 0) ns.pin_row = i;
-  sys.setColumns(disc.columns(), coords, ns);
+  if (rebuild) sys.setColumns(disc.columns(), coords, ns);
   MatrixPattern pattern;
   fillMatrixPattern(disc.columns(), disc.neighbors(), pattern);
   sys.setPattern(pattern);
@@ -264,11 +268,11 @@ double maxDifference(MPI_Comm comm, const PoissonRun& a, const PoissonRun& b) {
 }
 }  // namespace
 
-TEST(LinearSystems, FilteredHierarchyOutlivesARebuildOnTheSameRows) {
-  // preconditioner.refresh_every 2 on a filtered matrix: built, applied as it is, then (after
-  // the particles moved and the list, columns and pattern were rebuilt on the same rows)
-  // refreshed, not rebuilt; new rows build a new one. Each solve gives what a fresh
-  // hierarchy gives, to the solver's tolerance.
+TEST(LinearSystems, RefreshEveryAppliesTheHierarchyAsItIsInBetween) {
+  // preconditioner.refresh_every 2 on a filtered matrix: built, applied as it is to the next
+  // matrix (the particles moved: a new pattern on the same columns), refreshed on the one
+  // after; a neighbour rebuild builds a new one. Each solve gives what a fresh hierarchy gives,
+  // to the solver's tolerance.
   MPI_Comm comm = MPI_COMM_WORLD;
   const int m = 40;
   const double L = 2.0 * M_PI, dx = L / m;
@@ -278,23 +282,29 @@ TEST(LinearSystems, FilteredHierarchyOutlivesARebuildOnTheSameRows) {
   poisson.sublist("preconditioner").set("filter", 0.2);
   poisson.sublist("preconditioner").set("refresh_every", 2);
   LinearSystems sys(comm, systemParams("GMRES"), poisson, false);
+  Discretization<2, WendlandC2<2>> disc(comm, box, WendlandC2<2>(1.5 * dx), 0.5 * dx);  // a skin: the pairs move within the columns
   using S = SolveStats::Setup;
-  EXPECT_EQ(rebuildAndSolve(comm, sys, P, box, dx).stats.setup, S::Built);
-  EXPECT_EQ(rebuildAndSolve(comm, sys, P, box, dx).stats.setup, S::Applied) << "refresh_every 2: the second solve applies it as it is";
   const auto x = P.x;
-  Kokkos::parallel_for(  // a smooth displacement of 0.1 dx that keeps every particle in the box
-      Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i) {
-        const double a = x(i, 0), c = x(i, 1);
-        x(i, 0) = a + 0.1 * dx * Kokkos::Experimental::sin(a) * Kokkos::Experimental::cos(c);
-        x(i, 1) = c + 0.1 * dx * Kokkos::Experimental::sin(c) * Kokkos::Experimental::cos(a);
-      });
-  const PoissonRun moved = rebuildAndSolve(comm, sys, P, box, dx);
-  EXPECT_EQ(moved.stats.setup, S::Refreshed) << "same rows: the kept hierarchy is refreshed on the new matrix";
-  EXPECT_TRUE(moved.stats.converged);
-  LinearSystems fresh(comm, systemParams("GMRES"), poisson, false);
-  const PoissonRun reference = rebuildAndSolve(comm, fresh, P, box, dx);
-  EXPECT_EQ(reference.stats.setup, S::Built);
-  EXPECT_LT(maxDifference(comm, moved, reference), 1e-8);
-  auto Q = IsphTest::partitionedLattice<2>(comm, box, {m + 2, m + 2}, 0.2);
-  EXPECT_EQ(rebuildAndSolve(comm, sys, Q, box, L / (m + 2)).stats.setup, S::Built) << "new rows: a new hierarchy";
+  const int n = P.n_owned;
+  const auto move = [&] {  // a smooth displacement of 0.05 dx that keeps every particle in the box
+    Kokkos::parallel_for(
+        Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+          const double a = x(i, 0), c = x(i, 1);
+          x(i, 0) = a + 0.05 * dx * Kokkos::Experimental::sin(a) * Kokkos::Experimental::cos(c);
+          x(i, 1) = c + 0.05 * dx * Kokkos::Experimental::sin(c) * Kokkos::Experimental::cos(a);
+        });
+  };
+  for (const S expected : {S::Built, S::Applied, S::Refreshed, S::Applied, S::Built}) {
+    const bool rebuild = expected == S::Built;
+    const PoissonRun run = solveHere(comm, sys, disc, P, rebuild);
+    EXPECT_EQ(run.stats.setup, expected);
+    EXPECT_TRUE(run.stats.converged);
+    LinearSystems fresh(comm, systemParams("GMRES"), poisson, false);
+    Discretization<2, WendlandC2<2>> fresh_disc(comm, box, WendlandC2<2>(1.5 * dx), 0.5 * dx);
+    const PoissonRun reference = solveHere(comm, fresh, fresh_disc, P, true);
+    EXPECT_EQ(reference.stats.setup, S::Built);
+    EXPECT_LT(maxDifference(comm, run, reference), 1e-8);
+    move();
+    disc.halo().update(P.x, true);
+  }
 }
