@@ -390,9 +390,9 @@ private:
   double time_ = 0.0, max_displacement_ = 0.0, divergence_ = std::numeric_limits<double>::quiet_NaN(), max_speed_ = 0.0, skin_ = 0.0;
   int steps_ = 0, last_poisson_iterations_ = 0;
   bool force_rebuild_ = true, step_started_ = false, step_completed_ = false;
-  bool check_neighbors_ = false;  ///< the first selection after a rebuild checks for clustering
-  bool measure_divergence_ = false;
-  bool geometry_current_ = false;  ///< volumes, corrections and pressure rows are those of the current positions
+  bool check_neighbors_ = false;     ///< the first selection after a rebuild checks for clustering
+  bool measure_divergence_ = false;  ///< this step measures divergenceAfterProjection()
+  bool geometry_current_ = false;    ///< volumes, corrections and pressure rows are those of the current positions
   SolverCounts counts_;
   std::string failure_;
 };

@@ -67,7 +67,8 @@ struct System {
   Teuchos::RCP<solver_t> solver;
   Teuchos::RCP<mv_t> x, b;
   bool new_maps = true;   ///< a rebuild since the last solve: a new hierarchy
-  int since_refresh = 0;  ///< solves since M was built or refreshed
+  int fills_skipped = 0;  ///< matrices since M was last put on its own (refresh_every: counted per fill, not per solve)
+  bool stale = false;     ///< refresh_every > 1: A changed, A_prec and M not (the next solve applies M as it is)
   double scale = 1.0;     ///< A holds the system divided by this: the right-hand side is too, apply() multiplies
 
   System(const std::string& n, const Teuchos::ParameterList& p)
@@ -78,7 +79,13 @@ struct System {
   /// its own storage.
   bool holdsMatrix() const { return settings.reuse == PreconditionerReuse::Keep; }
   /// The next solve builds or refreshes M (else it applies M as it is: refresh_every).
-  bool refreshDue() const { return M.is_null() || new_maps || settings.reuse != PreconditionerReuse::Refresh || since_refresh + 1 >= settings.refresh_every; }
+  /// A new A: whether M goes onto it (its filtered copy) at the next solve; refresh_every > 1
+  /// skips all but every k-th (a solve repeated on the same A changes nothing).
+  bool newMatrixRefreshes() {
+    stale = !(M.is_null() || new_maps || settings.reuse != PreconditionerReuse::Refresh) && ++fills_skipped < settings.refresh_every;
+    if (!stale) fills_skipped = 0;
+    return !stale;
+  }
 
   /// A on a new graph with its values in `values`.
   void setMatrix(const Teuchos::RCP<const graph_t>& graph, const matrix_t::local_matrix_device_type::values_type& values) {
@@ -119,18 +126,16 @@ struct System {
     // a new hierarchy after a rebuild (new maps); between rebuilds each step has a new pattern
     // (the pairs within the support): keep the hierarchy, refresh it on the new A, or rebuild it
     const Teuchos::RCP<matrix_t> B = A_prec.is_null() ? A : A_prec;
-    const bool refresh = refreshDue();
     if (M.is_null() || new_maps || settings.reuse == PreconditionerReuse::Rebuild) {
       Teuchos::ParameterList ml(*muelu);
       ml.sublist("user data").set("Coordinates", coordinates);
       M = MueLu::CreateTpetraPreconditioner(Teuchos::rcp_implicit_cast<op_t>(B), ml);
       problem = Teuchos::null;
       s.setup = SolveStats::Setup::Built;
-    } else if (settings.reuse == PreconditionerReuse::Refresh && refresh) {  // the values change every step, the pattern too if particles move
+    } else if (settings.reuse == PreconditionerReuse::Refresh && !stale) {  // the values change every step, the pattern too if particles move
       MueLu::ReuseTpetraPreconditioner(B, *M);
       s.setup = SolveStats::Setup::Refreshed;
     }
-    since_refresh = refresh ? 0 : since_refresh + 1;
     new_maps = false;
     Kokkos::fence();
     s.setup_seconds = MPI_Wtime() - t;
