@@ -6,6 +6,7 @@
 /// each dropped entry is added to the diagonal (lumped), so row sums, and with them the constant
 /// null space of a periodic Laplacian, are kept. The diagonal always stays, stored zeros never
 /// (the pinned row keeps its diagonal alone). CSR in, CSR out, into storage the caller keeps.
+#include "CountsToOffsets.hpp"
 #include "Types.hpp"
 
 namespace Isph {
@@ -40,16 +41,7 @@ size_t filteredCount(const ExecSpace& space, int n, const Offsets& offset, const
         for (size_t k = offset(i); k < offset(i + 1); ++k) c += Detail::keepEntry(value(k), k == diag(i), limit) ? 1 : 0;
         out_offset(i) = c;
       });
-  size_t total = 0;
-  Kokkos::parallel_scan(
-      "Isph::FilteredRows::scan", Policy(space, 0, n + 1),
-      KOKKOS_LAMBDA(int i, size_t& sum, bool final) {
-        const size_t c = i < n ? out_offset(i) : 0;
-        if (final) out_offset(i) = sum;
-        sum += c;
-      },
-      total);
-  return total;
+  return countsToOffsets(space, "Isph::FilteredRows::scan", out_offset, n);
 }
 
 /// Fills the rows counted by filteredCount (the same arguments; out_column and out_value hold the

@@ -3,6 +3,7 @@
 /// \brief Selects the points (and periodic images) that lie within a cutoff of a target box:
 /// the ghosts a neighbouring subdomain needs, or the periodic images a subdomain needs of itself.
 #include "Box.hpp"
+#include "CountsToOffsets.hpp"
 #include "Types.hpp"
 
 namespace Isph {
@@ -51,15 +52,7 @@ HaloSelection<typename ExecSpace::memory_space> selectHalo(const ExecSpace& spac
         for (int s = 0; s < Box<Dim>::numShifts(); ++s) c += selected(i, s) ? 1 : 0;
         offset(i) = c;
       });
-  int total = 0;
-  Kokkos::parallel_scan(
-      "Isph::HaloSelect::scan", Policy(space, 0, n + 1),
-      KOKKOS_LAMBDA(int i, int& sum, bool final) {
-        const int c = i < n ? offset(i) : 0;
-        if (final) offset(i) = sum;
-        sum += c;
-      },
-      total);
+  const int total = countsToOffsets(space, "Isph::HaloSelect::scan", offset, n);
   HaloSelection<Mem> out;
   out.count = total;
   out.index = Kokkos::View<int*, Mem>(Kokkos::view_alloc(space, Kokkos::WithoutInitializing, "Isph::HaloSelect::index"), total);

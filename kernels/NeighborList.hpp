@@ -5,6 +5,7 @@
 /// matrix column). size_t offsets, as
 /// Tpetra's local graph wants them, so a row of this list is a row of the implicit matrices.
 #include "CellList.hpp"
+#include "CountsToOffsets.hpp"
 #include <type_traits>
 
 namespace Isph {
@@ -161,15 +162,7 @@ NeighborList<typename ExecSpace::memory_space> findNeighbors(const ExecSpace& sp
         visit(i, [&](int, bool inside) { count += inside ? 1 : 0; });
         offset(i) = count;
       });
-  size_t total = 0;
-  Kokkos::parallel_scan(
-      "Isph::NeighborList::scan", Policy(space, 0, n_rows + 1),
-      KOKKOS_LAMBDA(int i, size_t& sum, bool final) {
-        const size_t c = i < n_rows ? offset(i) : 0;
-        if (final) offset(i) = sum;
-        sum += c;
-      },
-      total);
+  const size_t total = countsToOffsets(space, "Isph::NeighborList::scan", offset, n_rows);
   Detail::ensureLength(store.index, "Isph::NeighborList::index", total);
   const auto index = store.index;
   const auto cpts = store.cells.cell_points;
