@@ -2,7 +2,6 @@
 #include "LinearSystems.hpp"
 #include "TrilinosSystem.hpp"
 #include <Teuchos_DefaultMpiComm.hpp>
-#include <sstream>
 #include <kernels/FilteredRows.hpp>
 #include <stdexcept>
 
@@ -159,7 +158,7 @@ namespace {
 /// off-diagonal, lumped (kernels/
 /// FilteredRows.hpp), on the same maps, in storage kept from step to step.
 void filterForPreconditioner(System& s, const MatrixPattern& p) {
-  if (!(s.settings.filter > 0.0) || !s.newMatrixRefreshes()) return;  // between refreshes M keeps the A_prec it was built on
+  if (!(s.settings.filter > 0.0) || !s.markNewMatrix()) return;  // between refreshes M keeps the A_prec it was built on
   const auto lA = s.A->getLocalMatrixDevice();
   const int n = p.n_rows;
   if (static_cast<int>(s.filtered_offset.extent(0)) != n + 1)

@@ -78,10 +78,9 @@ struct System {
   /// A kept hierarchy holds the matrix it was built on (maybe this step's): the next one needs
   /// its own storage.
   bool holdsMatrix() const { return settings.reuse == PreconditionerReuse::Keep; }
-  /// The next solve builds or refreshes M (else it applies M as it is: refresh_every).
-  /// A new A: whether M goes onto it (its filtered copy) at the next solve; refresh_every > 1
-  /// skips all but every k-th (a solve repeated on the same A changes nothing).
-  bool newMatrixRefreshes() {
+  /// Called once per new A: whether M goes onto it (its filtered copy) at the next solve;
+  /// refresh_every > 1 skips all but every k-th (a solve repeated on the same A changes nothing).
+  bool markNewMatrix() {
     stale = !(M.is_null() || new_maps || settings.reuse != PreconditionerReuse::Refresh) && ++fills_skipped < settings.refresh_every;
     if (!stale) fills_skipped = 0;
     return !stale;
