@@ -15,6 +15,10 @@ const Choices<int>& helmholtzPreconditioners() {
   static const Choices<int> c{{"auto", -1}, {"amg", int(PreconditionerType::Amg)}, {"chebyshev", int(PreconditionerType::Chebyshev)}};
   return c;
 }
+const Choices<bool>& operatorChoices() {
+  static const Choices<bool> c{{"sph_corrected", false}, {"mls", true}};
+  return c;
+}
 const Choices<NullSpaceTreatment::Kind>& nullSpaceTreatments() {
   static const Choices<NullSpaceTreatment::Kind> c{{"shift", NullSpaceTreatment::Kind::Shift}, {"pin", NullSpaceTreatment::Kind::Pin}};
   return c;
@@ -114,6 +118,20 @@ BenchmarkSettings readBenchmarkKeys(const Teuchos::ParameterList& b) {
   return s;
 }
 
+/// discretization.operators and .order; MLS only where no wall mirror is needed.
+void readDiscretizationKeys(const Teuchos::ParameterList& d, FlowSettings& s) {
+  const auto& k = d.sublist("discretization");
+  const int order = k.get<int>("order");
+  if (!chosen(k, "operators", "discretization.operators", operatorChoices())) {
+    require(order == 2, "discretization.order is " + std::to_string(order) + ", but sph_corrected operators are second order: set order 2 or operators: mls");
+    return;
+  }
+  require(order >= 2 && order <= 4, "discretization.order must be 2, 3 or 4 for mls operators, got " + std::to_string(order));
+  require(!d.isSublist("walls"),
+          "discretization.operators: mls is available in periodic scenes (taylor_green_2d, abc_3d, bench_3d) so far: walls need sph_corrected");
+  s.mls_order = order;
+}
+
 }  // namespace
 
 const Choices<KernelType>& kernelTypes() {
@@ -125,6 +143,11 @@ void flowParameters(Teuchos::ParameterList& p, double viscosity, double time_end
   p.set("resolution", resolution, resolution_doc);
   p.sublist("kernel").set("name", std::string("wendland_c2"), describeChoices(kernelTypes()));
   p.sublist("kernel").set("h_over_dx", 1.5, "smoothing length h in spacings (support 2h)");
+  p.sublist("discretization")
+      .set("operators", std::string("sph_corrected"),
+           "sph_corrected (the corrected SPH gradient and Laplacian, second order) or mls (moving least squares of discretization.order; periodic "
+           "scenes so far)");
+  p.sublist("discretization").set("order", 2, "polynomial order of the mls operators: 2, 3 or 4 (gradient error O(dx^order), Laplacian O(dx^(order-1)))");
   p.sublist("neighbors")
       .set(
           "skin", 0.5,
@@ -213,6 +236,7 @@ FlowSettings readFlowSettings(const Teuchos::ParameterList& d) {
   s.h_over_dx = k.h_over_dx;
   s.skin = k.skin;
   s.rebuild_every_step = chosen(d.sublist("neighbors"), "rebuild", "neighbors.rebuild", rebuildPolicies());
+  readDiscretizationKeys(d, s);
   if (d.sublist("fluid").isParameter("viscosity")) s.viscosity = d.sublist("fluid").get<double>("viscosity");  // cavity_2d: from reynolds
   s.density = d.sublist("fluid").get<double>("density");
   if (d.isSublist("walls")) readWallKeys(d.sublist("walls"), s);
@@ -250,6 +274,30 @@ FlowSettings readFlowSettings(const Teuchos::ParameterList& d) {
   readSolverKeys(d, s);
   if (d.isSublist("benchmark")) s.benchmark = readBenchmarkKeys(d.sublist("benchmark"));
   return s;
+}
+
+int mlsMonomials(int dim, int m) {
+  return m == 0 ? 0 : (dim == 2 ? (m + 1) * (m + 2) / 2 : (m + 1) * (m + 2) * (m + 3) / 6) - 1;
+}
+
+void requireMlsSupport(int dim, const FlowSettings& s) {
+  const int m = s.mls_order, monomials = mlsMonomials(dim, m);
+  if (m == 0) return;
+  auto lattice_neighbours = [dim](double R) {  // lattice points at 0 < |k| < R (W vanishes at the support's edge)
+    const int K = static_cast<int>(std::ceil(R)), L = dim == 3 ? K : 0;
+    int count = 0;
+    for (int a = -K; a <= K; ++a)
+      for (int b = -K; b <= K; ++b)
+        for (int c = -L; c <= L; ++c) count += (a * a + b * b + c * c > 0 && a * a + b * b + c * c < R * R) ? 1 : 0;
+    return count;
+  };
+  const int have = lattice_neighbours(2.0 * s.h_over_dx);
+  double h = s.h_over_dx;
+  while (lattice_neighbours(2.0 * h) < 2 * monomials && h < 4.0) h += 0.25;
+  require(have >= monomials, "kernel.h_over_dx " + std::to_string(s.h_over_dx).substr(0, 4) + " gives a particle " + std::to_string(have) +
+                                 " lattice neighbours, fewer than the " + std::to_string(monomials) + " monomials of discretization.order " +
+                                 std::to_string(m) + " (mls): raise kernel.h_over_dx (" + std::to_string(h).substr(0, 4) +
+                                 " gives twice as many) or lower the order");
 }
 
 void requirePeriodicRoom(double h_over_dx, double skin, int axis, double spacings) {

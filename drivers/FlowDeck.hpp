@@ -25,6 +25,7 @@ struct FlowSettings {
   int resolution = 16, progress_every = 0, output_every = 0, checkpoint_every = 0;
   KernelType kernel = KernelType::WendlandC2;
   double h_over_dx = 1.5, skin = 0.5;  ///< in spacings
+  int mls_order = 0;                   ///< discretization: 0 the corrected SPH operators, 2 ... 4 MLS of that order
   bool rebuild_every_step = false;
   double viscosity = 1.0, density = 1.0;
   double time_end = 1.0, dt = 0.0, cfl = 0.25, theta = 0.5;
@@ -77,6 +78,12 @@ FlowSettings readFlowSettings(const Teuchos::ParameterList& deck);
 /// A periodic direction of `spacings` lattice spacings must hold two kernel supports plus skin
 /// (h_over_dx and skin in spacings; periodic images); DeckError otherwise.
 void requirePeriodicRoom(double h_over_dx, double skin, int axis, double spacings);
+
+/// MLS operators need a support holding, on the lattice, at least as many neighbours as their
+/// basis has monomials; DeckError naming kernel.h_over_dx and discretization.order otherwise.
+void requireMlsSupport(int dim, const FlowSettings& s);
+/// Monomials of the MLS basis of this order (0: none, the corrected SPH operators).
+int mlsMonomials(int dim, int order);
 
 inline void require(bool ok, const std::string& message) {
   if (!ok) throw DeckError(message);

@@ -25,6 +25,7 @@ void reportHeader(YamlNode& r, const RunSummary& s) {
   r["ranks"] = s.ranks;
   r["threads"] = Kokkos::DefaultExecutionSpace().concurrency();
   r["resolution"] = s.resolution;
+  r["operators"] = s.mls_order > 0 ? "mls" + std::to_string(s.mls_order) : std::string("sph_corrected");
   r["steps"] = s.steps;
   r["dt"] = s.dt;
   r["dt_over_explicit_viscous_limit"] = s.dt / s.dt_explicit;

@@ -16,6 +16,7 @@ namespace Isph {
 struct RunSummary {
   std::string scene;
   int dimension = 0, ranks = 1, resolution = 0, steps = 0;
+  int mls_order = 0;  ///< 0: the corrected SPH operators
   long long particles = 0, fluid_particles = 0;
   double dt = 0.0, dt_explicit = 0.0, cfl = 0.0, time_end = 0.0, reynolds = 0.0, length = 0.0;
   double ke_initial = 0.0, ke_final = 0.0, divergence = 0.0;

@@ -40,6 +40,7 @@ template <int Dim> ProjectionSettings projectionSettings(const FlowSettings& s, 
   ps.imbalance_threshold = s.imbalance;
   ps.shifting = s.shifting;
   ps.motion = s.motion;
+  ps.mls_order = s.mls_order;
   ps.speed = c.speed;
   ps.neighbor_factor = s.neighbor_factor;
   ps.singular_poisson = true;  // periodic, or walls with homogeneous Neumann: constants are in the null space
@@ -101,8 +102,8 @@ template <int Dim> double memoryPreflight(MPI_Comm comm, const FlowSettings& s, 
   int ranks = 1;
   MPI_Comm_size(comm, &ranks);
   auto ball = [](double r) { return Dim == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r; };  // pairs per particle within r spacings
-  const double pairs = ball(2.0 * s.h_over_dx);
-  const double per_rank = c.geometry->sites() / ranks, needed = estimatedPeakBytes(per_rank, pairs);
+  const double pairs = ball(2.0 * s.h_over_dx), per_rank = c.geometry->sites() / ranks;
+  const double needed = estimatedPeakBytes(per_rank, pairs) + per_rank * (Dim + 1) * mlsMonomials(Dim, s.mls_order) * 8.0;  // + the MLS fits
   const double available = s.memory_available_gib > 0.0 ? s.memory_available_gib * 1073741824.0 : availableBytesPerRank(comm);
   if (s.memory_check && available > 0.0 && needed > available) {
     char msg[600];
@@ -216,6 +217,7 @@ RunSummary summarize(MPI_Comm comm, const std::string& scene, const FlowSettings
   sum.particles = counts[0];
   sum.fluid_particles = counts[1];
   sum.resolution = s.resolution;
+  sum.mls_order = s.mls_order;
   sum.steps = solver.steps();
   sum.dt = plan.dt;
   const double h = solver.discretization().kernel().h, dx = c.geometry->spacing();
@@ -324,6 +326,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
   require(s.checkpoint_every == 0 || !options.output_dir.empty(), "checkpoint.every > 0 needs --output DIR");
   require(s.output_every == 0 || !options.output_dir.empty(), "output.every > 0 needs --output DIR");
   if (!options.output_dir.empty()) makeOutputDirectory(comm, options.output_dir);
+  requireMlsSupport(Dim, s);
   const double memory_estimate = memoryPreflight(comm, s, c);
   const double memory_baseline = peakResidentBytes();  // before anything particle-sized
   RestartPoint restart;

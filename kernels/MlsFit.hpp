@@ -19,7 +19,7 @@ template <int Dim, int Order, class MemSpace> struct MlsOperators {
   static constexpr int Q = Basis::size;
   static constexpr int outputs = Dim + 1;  ///< the Dim derivatives, then the Laplacian
   static constexpr int laplacian = Dim;
-  Kokkos::View<double* [Dim + 1][Q], MemSpace> z;
+  Kokkos::View<double * [Dim + 1][Q], MemSpace> z;
   double inv_eps = 1.0;
 
   MlsOperators() = default;

@@ -60,6 +60,42 @@ template <int N> KOKKOS_INLINE_FUNCTION bool invertDense(const double (&a)[N][N]
   return true;
 }
 
+/// Cholesky factor of the symmetric positive definite N x N matrix a: its lower triangle is read
+/// and overwritten with L (a = L L^T). False if a pivot falls below `tiny` times the largest
+/// diagonal entry: a (nearly) singular matrix, e.g. the moments of too few or badly spread points.
+template <int N> KOKKOS_INLINE_FUNCTION bool choleskyFactor(double (&a)[N][N], double tiny) {
+  double scale = 0.0;
+  for (int r = 0; r < N; ++r) scale = Math::max(scale, a[r][r]);
+  if (!(scale > 0.0)) return false;
+  for (int c = 0; c < N; ++c) {
+    double s = a[c][c];
+    for (int k = 0; k < c; ++k) s -= a[c][k] * a[c][k];
+    if (!(s > tiny * scale)) return false;
+    a[c][c] = Math::sqrt(s);
+    const double inv = 1.0 / a[c][c];
+    for (int r = c + 1; r < N; ++r) {
+      double t = a[r][c];
+      for (int k = 0; k < c; ++k) t -= a[r][k] * a[c][k];
+      a[r][c] = t * inv;
+    }
+  }
+  return true;
+}
+
+/// Solves L L^T x = b in place, L from choleskyFactor.
+template <int N> KOKKOS_INLINE_FUNCTION void choleskySolve(const double (&l)[N][N], double (&b)[N]) {
+  for (int r = 0; r < N; ++r) {
+    double s = b[r];
+    for (int k = 0; k < r; ++k) s -= l[r][k] * b[k];
+    b[r] = s / l[r][r];
+  }
+  for (int r = N - 1; r >= 0; --r) {
+    double s = b[r];
+    for (int k = r + 1; k < N; ++k) s -= l[k][r] * b[k];
+    b[r] = s / l[r][r];
+  }
+}
+
 /// Index pairs (m, n), m <= n, of the independent entries of a symmetric Dim x Dim tensor.
 template <int Dim> KOKKOS_INLINE_FUNCTION void symPair(int p, int& m, int& n) {
   if (Dim == 2) {

@@ -7,6 +7,13 @@ if(ISPH_ENABLE_TESTS)
   set_tests_properties(perf.kernels_throughput_tiny PROPERTIES LABELS perf ENVIRONMENT "${ISPH_TEST_ENV}")
 endif()
 
+add_executable(mls_cost mls_cost.cpp)
+target_link_libraries(mls_cost PRIVATE isph_kernels)
+if(ISPH_ENABLE_TESTS)
+  add_test(NAME perf.mls_cost_tiny COMMAND mls_cost --tiny)
+  set_tests_properties(perf.mls_cost_tiny PROPERTIES LABELS perf ENVIRONMENT "${ISPH_TEST_ENV}")
+endif()
+
 # Kokkos Tools library: kernel times and allocations by label (KOKKOS_PROFILE_LIBRARY=...)
 add_library(isph_kokkos_profile MODULE kokkos_profile.cpp)
 if(ISPH_ENABLE_TESTS)

@@ -7,9 +7,11 @@
 /// step to step, rows ordered by column); volumes and correction tensors (refreshed every step),
 /// and the operators on top of them. With walls, the operators' rows are the fluid
 /// particles (owned fluid first), wall particles keep their lattice volumes, and each fluid
-/// particle gets its distance to the wall for the mirror (kernels/WallMirror.hpp).
+/// particle gets its distance to the wall for the mirror (kernels/WallMirror.hpp). The MLS
+/// operators of an order can take the corrected ones' place (MlsOperatorSet.hpp).
 #include "Halo.hpp"
 #include "MatrixPattern.hpp"
+#include "MlsOperatorSet.hpp"
 #include <kernels/BoundaryForce.hpp>
 #include <kernels/ConvectionRows.hpp>
 #include <kernels/CorrectedDivergence.hpp>
@@ -22,12 +24,18 @@
 #include <kernels/Volume.hpp>
 #include <kernels/WallDistance.hpp>
 #include <kernels/WallRows.hpp>
+#include <optional>
 
 namespace Isph {
 
 template <int Dim, class Kernel> class Discretization {
 public:
-  Discretization(MPI_Comm comm, const Box<Dim>& box, const Kernel& w, double skin) : halo_(comm, box), w_(w), skin_(skin) {}
+  /// mls_order 2 ... 4: the MLS operators of that order instead of the corrected SPH ones (periodic scenes).
+  Discretization(MPI_Comm comm, const Box<Dim>& box, const Kernel& w, double skin, int mls_order = 0) : halo_(comm, box), w_(w), skin_(skin) {
+    if (mls_order > 0) mls_.emplace(mls_order);
+  }
+
+  bool usesMls() const { return mls_.has_value(); }
 
   /// Walls: how fluid particles find their wall distance, and its lower bound (length).
   void setWalls(WallDistanceMethod method, double min_distance, bool boundary_force) {
@@ -62,7 +70,9 @@ public:
       halo_.update(P.normal);
     }
     if (select_now) select(P);
-    if (static_cast<int>(G_.extent(0)) < P.n_owned) {
+    if (mls_) {
+      mls_->reserve(P.n_owned, w_.radius());
+    } else if (static_cast<int>(G_.extent(0)) < P.n_owned) {
       G_ = TensorView<Dim, MemSpace>("Isph::Discretization::G", P.n_owned);
       L_ = TensorView<Dim, MemSpace>("Isph::Discretization::L", P.n_owned);
       B_ = PointView<Dim, MemSpace>("Isph::Discretization::B", P.n_owned);
@@ -82,14 +92,17 @@ public:
     fluid_ = nb_;
     fluid_.n_rows = n_fluid_;
   }
-  /// Volumes (fluid rows, then to ghosts) and correction tensors for the current positions.
-  void refresh(Particles<Dim>& P) {
+  /// Volumes (fluid rows, then to ghosts) and correction tensors (MLS: the fit) for the current
+  /// positions; "" or why the operators could not be formed.
+  std::string refresh(Particles<Dim>& P) {
     const ExecSpace space;
     nb_.x = P.x;  // Particles may have reallocated
     fluid_.x = P.x;
     computeVolumes(space, fluid_, w_, P.volume);
     halo_.update(P.volume);
+    if (mls_) return mls_->refresh(fluid_, w_, P);
     computeCorrections(space, fluid_, w_, ConstScalarView<MemSpace>(P.volume), G_, L_, B_);
+    return "";
   }
 
   double cutoff() const { return w_.radius() + skin_; }
@@ -112,9 +125,11 @@ public:
 
   // operators on the fluid rows; f must hold current ghost values (halo().update(f))
   void gradient(const Particles<Dim>& P, const ScalarView<MemSpace>& f, const PointView<Dim, MemSpace>& out) const {
+    if (mls_) return mls_->gradient(fluid_, w_, f, out);
     correctedGradient(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), G(), ConstScalarView<MemSpace>(f), out);
   }
   void divergence(const Particles<Dim>& P, const PointView<Dim, MemSpace>& u, const ScalarView<MemSpace>& out) const {
+    if (mls_) return mls_->divergence(fluid_, w_, u, out);
     correctedDivergence(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), G(), ConstPointView<Dim, MemSpace>(u), out);
   }
   /// div u; with walls the trace of the mirrored velocity gradient (`scratch` holds it).
@@ -125,6 +140,7 @@ public:
     gradientTrace(ExecSpace(), n_fluid_, ConstTensorView<Dim, MemSpace>(scratch), out);
   }
   void laplacian(const Particles<Dim>& P, const ScalarView<MemSpace>& f, const ScalarView<MemSpace>& out) const {
+    if (mls_) return mls_->laplacian(fluid_, w_, f, out);
     correctedLaplacian(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), G(), L(), ConstScalarView<MemSpace>(f), out);
   }
   /// Each fluid row's distance to the wall (walls only; after refresh()).
@@ -134,6 +150,7 @@ public:
   }
   /// Velocity gradient gu(i, a, c) = d_a u_c, wall neighbours (if any) seen through the mirror.
   void velocityGradient(const Particles<Dim>& P, const PointView<Dim, MemSpace>& u, const TensorView<Dim, MemSpace>& out) const {
+    if (mls_) return mls_->velocityGradient(fluid_, w_, u, out);
     mirroredVelocityGradient(ExecSpace(), fluid_, w_, mirror_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.depth),
                              ConstScalarView<MemSpace>(P.slip), ConstPointView<Dim, MemSpace>(P.normal), ConstScalarView<MemSpace>(P.volume), G(),
                              ConstPointView<Dim, MemSpace>(u), out);
@@ -141,6 +158,7 @@ public:
   /// velocityGradient() of u and the divergence of v (walls: through the mirror) in one pass.
   void gradientAndDivergence(const Particles<Dim>& P, const PointView<Dim, MemSpace>& u, const TensorView<Dim, MemSpace>& gu, const PointView<Dim, MemSpace>& v,
                              const ScalarView<MemSpace>& div) const {
+    if (mls_) return mls_->gradientAndDivergence(fluid_, w_, u, gu, v, div);
     mirroredGradientAndDivergence(ExecSpace(), fluid_, w_, mirror_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.depth),
                                   ConstScalarView<MemSpace>(P.slip), ConstPointView<Dim, MemSpace>(P.normal), ConstScalarView<MemSpace>(P.volume), G(),
                                   ConstPointView<Dim, MemSpace>(u), gu, ConstPointView<Dim, MemSpace>(v), div);
@@ -148,10 +166,12 @@ public:
   /// Laplacian rows on the neighbour list's pattern (what the implicit solver assembles), fluid
   /// rows; after refresh() (one pass, with its B).
   void laplacianRows(const Particles<Dim>& P, const ScalarView<MemSpace>& coeff) const {
+    if (mls_) return mls_->laplacianRows(fluid_, w_, coeff);
     laplacianCoefficients(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), L(), ConstPointView<Dim, MemSpace>(B_), coeff);
   }
   /// rows += scale (a . grad) on the fluid rows (Eulerian form: the advection term).
   void addConvection(const Particles<Dim>& P, const PointView<Dim, MemSpace>& a, double scale, const ScalarView<MemSpace>& rows) const {
+    if (mls_) return mls_->addConvection(fluid_, w_, a, scale, rows);
     addConvectionRows(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), G(), ConstPointView<Dim, MemSpace>(a), scale, rows);
   }
   /// Velocity rows: wall neighbours folded in through the mirror, `known` the wall velocities' part.
@@ -182,6 +202,7 @@ private:
   Neighborhood<Dim, MemSpace> nb_, fluid_;
   TensorView<Dim, MemSpace> G_, L_;
   PointView<Dim, MemSpace> B_;  ///< the Laplacian rows' gradient term (computeCorrections)
+  std::optional<MlsOperatorSet<Dim, Kernel>> mls_;
 };
 
 }  // namespace Isph

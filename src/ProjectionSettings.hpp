@@ -27,6 +27,7 @@ struct ProjectionSettings {
   double null_space_shift = 1e-8;          ///< relative diagonal shift (Kind::Shift)
   double body_force[3] = {0.0, 0.0, 0.0};  ///< g, acceleration on the fluid
   Motion motion = Motion::Lagrangian;      ///< Fixed: particles stay where they are (steady or slowly varying flows on a fixed cloud)
+  int mls_order = 0;                       ///< 0: the corrected SPH operators; 2 ... 4: MLS operators of that order (no walls)
   // walls (used when the particles have wall data)
   WallDistanceMethod wall_distance = WallDistanceMethod::Normals;
   double wall_min_distance = 0.0;  ///< lower bound of a fluid particle's wall distance (length)

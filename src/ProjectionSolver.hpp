@@ -47,8 +47,9 @@ template <int Dim, class Kernel> class ProjectionSolver {
 public:
   ProjectionSolver(MPI_Comm comm, const Box<Dim>& box, const Kernel& w, const ProjectionSettings& s, const Teuchos::ParameterList& helmholtz,
                    const Teuchos::ParameterList& poisson, Particles<Dim> particles, PhaseTimer& timer, const RestartPoint& restart = {})
-      : comm_(comm), box_(box), s_(s), mode_(stepMode(particles.hasWalls(), s.motion, s.theta)), P_(std::move(particles)), disc_(comm, box, w, s.skin),
-        sys_(comm, helmholtz, poisson, mode_.implicitViscous(), true), partitioner_(comm), timer_(timer), time_(restart.time), steps_(restart.step) {
+      : comm_(comm), box_(box), s_(s), mode_(stepMode(particles.hasWalls(), s.motion, s.theta)), P_(std::move(particles)),
+        disc_(comm, box, w, s.skin, s.mls_order), sys_(comm, helmholtz, poisson, mode_.implicitViscous(), true), partitioner_(comm), timer_(timer),
+        time_(restart.time), steps_(restart.step) {
     MPI_Comm_rank(comm, &rank_);
     MPI_Comm_size(comm, &ranks_);
     if (const std::string why = unsupported(mode_); !why.empty()) throw std::invalid_argument(why);
@@ -91,6 +92,7 @@ public:
       auto t = timer_.time("correction");
       correction(geometry_moved);
     }
+    if (failed()) return;
     // 2b. walls: the fluid's wall distances, the mirror folded into the velocity rows, the
     //     pressure's Neumann rows (a periodic box has no wall work)
     if (mode_.walled()) {
@@ -250,7 +252,7 @@ private:
   /// keep those of their first step and only restore the rows.
   void correction(bool geometry_moved) {
     if (geometry_moved) {
-      disc_.refresh(P_);
+      fail("correction", disc_.refresh(P_));
       disc_.laplacianRows(P_, rows_);
       if (mode_.separatePoissonRows()) copyValues(ExecSpace(), rows_, w_.poisson_rows);  // the pressure's Laplacian, before advection and the mirror
     } else {

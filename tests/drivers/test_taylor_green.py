@@ -4,7 +4,9 @@
   convergence  velocity error order >= 1.8 over resolutions 32, 64, 128 at fixed CFL
   ranks        the same run at np = 1, 2, 4 gives the same error to 1e-6 relative
   stiff        Re = 0.01 at dt >= 50x the explicit viscous limit: stable, kinetic energy decays
-               monotonically; halving dt (time error dominating) cuts the error >= 3x"""
+               monotonically; halving dt (time error dominating) cuts the error >= 3x
+  mls          MLS operators of order 4: velocity error order >= 3.5 over 24, 32, 48 at dt = 0.002,
+               10x below the corrected SPH operators' error at 48, the same at np = 1 and 2"""
 import sys
 from flowtest import check, finish, order, run
 
@@ -52,6 +54,34 @@ elif mode == "stiff":
         e1, e2 = big["error"]["velocity_rms_relative"], half["error"]["velocity_rms_relative"]
         check(e1 < 0.5, f"bounded: relative velocity error {e1:.3e} < 0.5 at {ratio:.0f}x the explicit limit")
         check(e1 >= 3 * e2, f"halving dt cuts the error {e1 / e2:.2f}x (>= 3): {e1:.3e} -> {e2:.3e}")
+elif mode == "mls":
+    # MLS operators of order 4: spatial order >= 3.5 at a time step small enough for the time
+    # error not to show (dt = 0.002 at every resolution: 0.004 already brings 32 -> 48 down to 3.4)
+    mls4 = ["discretization.operators=mls", "discretization.order=4", "time.dt=0.002", "progress.every=0"]
+    errors = {}
+    for r in (24, 32, 48):
+        code, rep, err = run(isph, deck, mls4 + [f"resolution={r}"])
+        check(code == 0 and rep and rep["valid"] and rep["operators"] == "mls4", f"mls4 resolution {r} runs and is valid {err[-300:] if code else ''}")
+        if rep:
+            errors[r] = rep["error"]["velocity_rms_relative"]
+            print(f"  mls4 resolution {r}: velocity_rms_relative {errors[r]:.4e}, {rep['steps']} steps, {rep['time']['total_s']:.2f} s, "
+                  f"poisson iterations mean {rep['solver']['poisson']['iterations']['mean']:.1f}")
+    if len(errors) == 3:
+        o = order(errors[24], errors[48], 24, 48)
+        check(o >= 3.5, f"mls4 velocity error order {o:.2f} >= 3.5 over 24 -> 48 (pairwise {order(errors[24], errors[32], 24, 32):.2f}, "
+              f"{order(errors[32], errors[48], 32, 48):.2f})")
+    code, sph, err = run(isph, deck, ["time.dt=0.002", "progress.every=0", "resolution=48"])
+    if sph and 48 in errors:
+        e = sph["error"]["velocity_rms_relative"]
+        check(errors[48] * 10 <= e, f"at 48 per side mls4's error {errors[48]:.3e} is at least 10x below sph_corrected's {e:.3e}")
+    reports = {}
+    for np in (1, 2):
+        code, rep, err = run(isph, deck, mls4 + ["resolution=32", "time.end=0.1"], np=np)
+        check(code == 0 and rep and rep["valid"], f"mls4 np={np} runs and is valid {err[-300:] if code else ''}")
+        if rep:
+            reports[np] = rep["error"]["velocity_rms_relative"]
+    if len(reports) == 2:
+        check(abs(reports[2] - reports[1]) <= 1e-6 * reports[1], f"mls4 np=2 error {reports[2]:.10e} equals np=1 {reports[1]:.10e} to 1e-6")
 else:
     sys.exit(f"unknown mode {mode}")
 finish(f"taylor_green {mode}")

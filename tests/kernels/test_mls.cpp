@@ -165,8 +165,8 @@ template <class Space, int Dim, int Order> void expectOrders(const int (&points)
   const auto f = smoothErrors<Space, Dim, Order>(points[1], chi);
   const double span = std::log(double(points[1]) / points[0]);
   const double og = std::log(c[0] / f[0]) / span, ol = std::log(c[1] / f[1]) / span;
-  std::printf("  %dD m=%d chi=%.2f  %d -> %d points per side: grad %.3e -> %.3e (order %.2f)  lap %.3e -> %.3e (order %.2f)\n", Dim, Order,
-              chi, points[0], points[1], c[0], f[0], og, c[1], f[1], ol);
+  std::printf("  %dD m=%d chi=%.2f  %d -> %d points per side: grad %.3e -> %.3e (order %.2f)  lap %.3e -> %.3e (order %.2f)\n", Dim, Order, chi, points[0],
+              points[1], c[0], f[0], og, c[1], f[1], ol);
   EXPECT_GE(og, Order - 0.2);
   EXPECT_GE(ol, Order - 1.2);
 }
