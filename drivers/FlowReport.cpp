@@ -53,6 +53,7 @@ void reportBody(YamlNode& r, const RunSummary& s, bool fom) {
     sv["preconditioner_setup_s"] = its->setup_s;
     sv["preconditioner_builds"] = its->builds;  // the other solves refreshed it or applied it as it was
     sv["preconditioner_refreshes"] = its->refreshes;
+    sv["loss_of_accuracy_accepted"] = its->accepted_loss;  // Belos said unconverged, b - A x met the tolerance
     sv["solve_s"] = its->solve_s;
   }
   r["memory"]["estimated_peak_bytes_per_rank"] = s.memory_estimate;

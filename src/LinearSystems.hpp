@@ -51,7 +51,9 @@ struct SolveStats {
   int iterations = 0;
   double achieved_tolerance = 0.0;
   bool converged = true;
-  double setup_seconds = 0.0;                                             ///< preconditioner build or refresh
+  bool loss_of_accuracy = false;  ///< Belos flagged one (converged: the true residual met the tolerance anyway)
+  double true_residual = -1.0;    ///< max_j |b_j - A x_j| / |b_j|, measured after a loss of accuracy only (-1: not measured)
+  double setup_seconds = 0.0;     ///< preconditioner build or refresh
   enum class Setup { Applied, Refreshed, Built } setup = Setup::Applied;  ///< what the solve did to its preconditioner first
   double solve_seconds = 0.0;
   std::string message;  ///< why a solve failed, when a library said so
@@ -63,7 +65,9 @@ struct IterationCount {
   long long sum = 0, count = 0;
   double setup_s = 0.0, solve_s = 0.0;
   long long builds = 0, refreshes = 0;  ///< of the preconditioner (the other solves applied it as it was)
+  long long accepted_loss = 0;          ///< solves Belos called unconverged for a loss of accuracy whose true residual met the tolerance
   void add(const SolveStats& s) {
+    accepted_loss += s.loss_of_accuracy && s.converged;
     builds += s.setup == SolveStats::Setup::Built;
     refreshes += s.setup == SolveStats::Setup::Refreshed;
     min = std::min(min, s.iterations);
@@ -74,10 +78,13 @@ struct IterationCount {
     solve_s += s.solve_seconds;
   }
   double mean() const { return count ? static_cast<double>(sum) / count : 0.0; }
-  std::vector<double> values() const { return {double(min), double(max), double(sum), double(count), setup_s, solve_s, double(builds), double(refreshes)}; }
+  std::vector<double> values() const {
+    return {double(min), double(max), double(sum), double(count), setup_s, solve_s, double(builds), double(refreshes), double(accepted_loss)};
+  }
   void setValues(const std::vector<double>& v) {
-    if (v.size() != 6 && v.size() != 8) return;  // 6: a checkpoint from before the build counts
-    if (v.size() == 8) builds = static_cast<long long>(v[6]), refreshes = static_cast<long long>(v[7]);
+    if (v.size() < 6 || v.size() > 9 || v.size() == 7) return;  // 6, 8: checkpoints from before the build and accepted-loss counts
+    if (v.size() >= 8) builds = static_cast<long long>(v[6]), refreshes = static_cast<long long>(v[7]);
+    if (v.size() == 9) accepted_loss = static_cast<long long>(v[8]);
     min = static_cast<int>(v[0]);
     max = static_cast<int>(v[1]);
     sum = static_cast<long long>(v[2]);

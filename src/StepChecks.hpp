@@ -17,9 +17,10 @@ namespace Isph {
 inline std::string solveCheck(const SolveStats& s, const std::string& what) {
   if (s.converged) return "";
   if (!s.message.empty()) return what + " solve failed: " + s.message;
-  char tol[32];
+  char tol[32], loss[160] = ")";
   std::snprintf(tol, sizeof tol, "%.3e", s.achieved_tolerance);
-  return what + " solve did not converge (" + std::to_string(s.iterations) + " iterations, achieved tolerance " + tol + ")";
+  if (s.loss_of_accuracy) std::snprintf(loss, sizeof loss, "; Belos: loss of accuracy, the true residual |b - A x| / |b| is %.3e)", s.true_residual);
+  return what + " solve did not converge (" + std::to_string(s.iterations) + " iterations, achieved tolerance " + tol + loss;
 }
 
 /// NaN or Inf in the owned rows 0 ... n - 1 of v (n x columns).

@@ -13,6 +13,8 @@
 #include <MueLu_Level.hpp>
 #include <MueLu_TpetraOperator.hpp>
 #include <Tpetra_CrsMatrix.hpp>
+#include <cmath>
+#include <limits>
 #include <Tpetra_Import.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
@@ -149,11 +151,33 @@ struct System {
     const Belos::ReturnType ret = solver->solve();
     s.iterations = solver->getNumIters();
     s.achieved_tolerance = solver->achievedTol();
-    s.converged = ret == Belos::Converged;
+    s.loss_of_accuracy = solver->isLOADetected();
+    if (ret != Belos::Converged && s.loss_of_accuracy) s.true_residual = trueResidual(*x, *b);
+    s.converged = ret == Belos::Converged || (s.true_residual >= 0.0 && s.true_residual <= belos->get<double>("Convergence Tolerance"));
     copyOut(*x, guess);
     Kokkos::fence();
     s.solve_seconds = MPI_Wtime() - t;
     return s;
+  }
+
+  /// Belos's GMRES returns Unconverged after a loss of accuracy (its implicit and explicit
+  /// residuals disagreed on the way), whatever the residual it ends with; its achievedTol() is
+  /// then its own estimate. The solution is good if this, max_j ||b_j - A x_j|| / ||b_j|| (the
+  /// decks' residual scaling, Norm of RHS; another scaling: -1, Belos's verdict stands), meets
+  /// the tolerance. One product, on that path only.
+  double trueResidual(const mv_t& x, const mv_t& b) const {
+    if (belos->get<std::string>("Explicit Residual Scaling", "") != "Norm of RHS") return -1.0;
+    mv_t r(b, Teuchos::Copy);
+    A->apply(x, r, Teuchos::NO_TRANS, -1.0, 1.0);  // r = b - A x
+    std::vector<double> rn(b.getNumVectors()), bn(b.getNumVectors());
+    r.norm2(rn);
+    b.norm2(bn);
+    double worst = 0.0;
+    for (std::size_t j = 0; j < rn.size(); ++j) {
+      const double q = bn[j] > 0.0 ? rn[j] / bn[j] : rn[j];
+      worst = std::isfinite(q) ? (q > worst ? q : worst) : std::numeric_limits<double>::infinity();  // NaN counts as infinite
+    }
+    return worst;
   }
 };
 }  // namespace Isph::Trilinos

@@ -12,6 +12,9 @@ cases = [
     (["time.dt=2.0", "fluid.viscosity=0.001", "time.end=20"], "phase diagnostics: kinetic energy grew"),
     (["time.dt=4.0", "time.end=8"], "phase neighbors: particles move"),
     (["solver.poisson.Belos.Maximum Iterations=2"], "phase Poisson: Poisson solve did not converge"),
+    # below round-off: Belos flags a loss of accuracy and reports its own estimate (~6e-17) as achieved; the
+    # report gives the true residual (~6e-15), measured on that path, and the solve is not accepted
+    (["solver.poisson.Belos.Convergence Tolerance=1e-16"], "Belos: loss of accuracy, the true residual |b - A x| / |b| is"),
     (["solver.helmholtz.Belos.Maximum Iterations=1", "time.dt=0.5"], "phase Helmholtz: Helmholtz solve did not converge"),
     (["checks.neighbor_factor=1.001"], "phase neighbors: a particle has"),
 ]

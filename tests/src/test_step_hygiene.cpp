@@ -108,7 +108,8 @@ template <class Solver> void checkTwoSteps(Solver& solver) {
   }
 }
 
-TEST(StepHygiene, NoDeepCopyOrLargeAllocationAfterTheFirstStep) {
+/// Taylor-Green on a periodic lattice, with the corrected SPH operators (mls_order 0) or MLS.
+void taylorGreen(int mls_order) {
   const int m = 32;
   const double L = 2.0 * M_PI, dx = L / m;
   const Box<2> box{{0.0, 0.0}, {L, L}, {true, true}};
@@ -129,9 +130,17 @@ TEST(StepHygiene, NoDeepCopyOrLargeAllocationAfterTheFirstStep) {
   ProjectionSettings s;
   s.dt = 0.02;
   s.skin = 1.0 * dx;  // no rebuild for the recorded steps: they move < 0.2 dx each
+  s.mls_order = mls_order;
   PhaseTimer timer(projectionPhases());
   ProjectionSolver<2, WendlandC2<2>> solver(MPI_COMM_WORLD, box, WendlandC2<2>(1.5 * dx), s, systemParams(), systemParams(), std::move(P), timer);
   checkTwoSteps(solver);
+}
+
+TEST(StepHygiene, NoDeepCopyOrLargeAllocationAfterTheFirstStep) {
+  taylorGreen(0);
+}
+TEST(StepHygiene, MlsOperators) {
+  taylorGreen(4);
 }
 
 /// A channel with a moving wall (the wall rows, the mirror, the Neumann rows), Lagrangian and with
