@@ -15,6 +15,11 @@ const Choices<int>& helmholtzPreconditioners() {
   static const Choices<int> c{{"auto", -1}, {"amg", int(PreconditionerType::Amg)}, {"chebyshev", int(PreconditionerType::Chebyshev)}};
   return c;
 }
+const Choices<Motion>& motions() {
+  static const Choices<Motion> c{
+      {"lagrangian", Motion::Lagrangian}, {"ale", Motion::Ale}, {"fixed", Motion::Fixed}, {"true", Motion::Lagrangian}, {"false", Motion::Fixed}};
+  return c;
+}
 const Choices<bool>& operatorChoices() {
   static const Choices<bool> c{{"sph_corrected", false}, {"mls", true}};
   return c;
@@ -161,9 +166,10 @@ void flowParameters(Teuchos::ParameterList& p, double viscosity, double time_end
   p.sublist("time").set("theta", 0.5, "theta of the viscous term: 1/2 Crank-Nicolson, 1 backward Euler, 0 explicit (for comparison)");
   p.sublist("shifting").set("coefficient", 0.0, "Xu et al. particle shifting coefficient C (0: off; 0.01 to 0.1 typical)");
   p.sublist("particles")
-      .set("move", true,
-           "true: Lagrangian advection; false: particles stay on their lattice and the advection term joins the implicit velocity rows "
-           "(steady or slowly varying flows on a fixed cloud, e.g. Stokes flow)");
+      .set("move", std::string("lagrangian"),
+           "lagrangian (or true): particles move with the flow; fixed (or false): they stay on their lattice and the advection term joins the "
+           "implicit velocity rows (steady or slowly varying flows, e.g. Stokes flow); ale (periodic scenes): they move with the flow plus the "
+           "shifting velocity (shifting.coefficient) and the velocity rows carry the relative advection");
   p.sublist("partition").set("imbalance", 1.2, "repartition with Zoltan2 when max/mean particles per rank exceeds this");
   p.sublist("progress").set("every", 10, "a progress line on stderr every this many steps (0: none)");
   p.sublist("output").set("every", 0, "HDF5 + XDMF particle output every this many steps (0: none; needs --output)");
@@ -246,7 +252,7 @@ FlowSettings readFlowSettings(const Teuchos::ParameterList& d) {
   s.cfl = time.get<double>("cfl");
   s.theta = time.get<double>("theta");
   s.shifting = d.sublist("shifting").get<double>("coefficient");
-  s.motion = d.sublist("particles").get<bool>("move") ? Motion::Lagrangian : Motion::Fixed;
+  s.motion = chosen(d.sublist("particles"), "move", "particles.move", motions());
   s.imbalance = d.sublist("partition").get<double>("imbalance");
   s.progress_every = d.sublist("progress").get<int>("every");
   s.output_every = d.sublist("output").get<int>("every");
@@ -269,6 +275,7 @@ FlowSettings readFlowSettings(const Teuchos::ParameterList& d) {
   require(s.theta == 0.0 || (s.theta >= 0.5 && s.theta <= 1.0),
           "time.theta must be 0 (explicit viscous term) or in [0.5, 1] (1/2: Crank-Nicolson, 1: backward Euler)");
   require(s.shifting >= 0.0 && s.shifting <= 0.5, "shifting.coefficient must be in [0, 0.5]");
+  require(s.motion != Motion::Ale || s.shifting > 0.0, "particles.move: ale needs shifting.coefficient > 0 (the shifting velocity is what ALE adds)");
   require(s.imbalance >= 1.0, "partition.imbalance must be >= 1");
   require(s.progress_every >= 0 && s.output_every >= 0, "progress.every and output.every must be >= 0");
   readSolverKeys(d, s);

@@ -28,10 +28,10 @@ void shiftVector(const ExecSpace& space, int n, const ConstPointView<Dim, typena
 
 template <class ExecSpace, int Dim>
 void applyShift(const ExecSpace& space, int n, const ConstPointView<Dim, typename ExecSpace::memory_space>& shift,
-                const PointView<Dim, typename ExecSpace::memory_space>& x) {
+                const PointView<Dim, typename ExecSpace::memory_space>& x, double scale = 1.0) {
   Kokkos::parallel_for(
       "Isph::ShiftCorrection::move", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(int i) {
-        for (int d = 0; d < Dim; ++d) x(i, d) += shift(i, d);
+        for (int d = 0; d < Dim; ++d) x(i, d) += scale * shift(i, d);
       });
 }
 

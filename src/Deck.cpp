@@ -62,6 +62,8 @@ void resolveInto(const Teuchos::ParameterList& user, Teuchos::ParameterList& out
     const std::string doc = want.docString();
     if (want.isType<double>() && got.isType<int>()) {  // YAML writes 2 for 2.0
       out.set(name, static_cast<double>(Teuchos::getValue<int>(got)), doc);
+    } else if (want.isType<std::string>() && got.isType<bool>()) {  // YAML reads true/false as booleans: a word key that takes them too
+      out.set(name, std::string(Teuchos::getValue<bool>(got) ? "true" : "false"), doc);
     } else if (want.getAny(false).type() == got.getAny(false).type()) {
       out.setEntry(name, got);
       out.getEntry(name).setDocString(doc);

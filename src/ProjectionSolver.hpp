@@ -72,6 +72,7 @@ public:
     if (failed()) return;
     {
       auto t = timer_.time("advection");
+      if (mode_.ale()) aleShift();  // ALE: the shifting velocity du at x^n, for the move and the velocity rows
       moveToMidpoint();
     }
     {
@@ -80,7 +81,7 @@ public:
     }
     // 1b. the pairs within the support at the midpoint, among owned and ghost particles: the
     //     pattern of every operator and both matrices (fixed particles: once)
-    const bool geometry_moved = mode_.lagrangian() || !geometry_current_;
+    const bool geometry_moved = mode_.moving() || !geometry_current_;
     if (geometry_moved) {
       auto t = timer_.time("neighbors");
       selectPairs();
@@ -180,17 +181,21 @@ private:
   static ConstTensorView<Dim, MemSpace> ctensor(const TensorView<Dim, MemSpace>& v) { return v; }
 
   /// The constraint's dt/2 tr(grad u grad u) term: zero for fixed particles (div u^{n+1} = 0 where they are).
-  double constraintHalfDt() const { return mode_.lagrangian() ? 0.5 * s_.dt : 0.0; }
+  double constraintHalfDt() const { return mode_.moving() ? 0.5 * s_.dt : 0.0; }
+  /// How far ALE's shift may move a particle in a step (kernels/ParticleShift.hpp caps it at 0.1 of
+  /// the mean neighbour distance, below the support radius).
+  double shiftBound() const { return mode_.ale() ? 0.1 * disc_.kernel().radius() : 0.0; }
 
   /// The list must hold every pair within the support at the step's midpoint positions.
   bool rebuildDue() const {
-    if (!mode_.lagrangian()) return force_rebuild_;  // fixed particles: one list for the whole run
-    return force_rebuild_ || s_.rebuild_every_step || 2.0 * (max_displacement_ + 0.5 * s_.dt * max_speed_) >= skin_;
+    if (!mode_.moving()) return force_rebuild_;  // fixed particles: one list for the whole run
+    return force_rebuild_ || s_.rebuild_every_step || 2.0 * (max_displacement_ + 0.5 * (s_.dt * max_speed_ + shiftBound())) >= skin_;
   }
 
   void moveToMidpoint() {
-    const int moving = mode_.lagrangian() ? disc_.numFluid() : 0;  // walls stay where they are
+    const int moving = mode_.moving() ? disc_.numFluid() : 0;  // walls stay where they are
     beginStep(ExecSpace(), P_.n_owned, moving, 0.5 * s_.dt, P_.x, cpoints(P_.u), ConstScalarView<MemSpace>(P_.p), w_.x_old, w_.un, w_.p_old);
+    if (mode_.ale()) applyShift(ExecSpace(), moving, cpoints(w_.shift), P_.x, 0.5);  // half of du dt by the midpoint
     step_started_ = true;
   }
 
@@ -211,7 +216,7 @@ private:
     if (force_rebuild_) max_speed_ = maxSpeed(comm_, P_.n_owned, P_.u);  // equals what the last step computed, if any
     force_rebuild_ = false;
     // room for the half step to the midpoint, whatever the configured skin
-    skin_ = mode_.lagrangian() ? std::max(s_.skin, 1.1 * s_.dt * max_speed_) : s_.skin;
+    skin_ = mode_.moving() ? std::max(s_.skin, 1.1 * (s_.dt * max_speed_ + shiftBound())) : s_.skin;
     fail("neighbors", periodicRoomCheck(box_, disc_.kernel().radius() + skin_, s_.dt * max_speed_));
     if (failed()) return;
     disc_.setSkin(skin_);
@@ -260,7 +265,9 @@ private:
     }
     // particles that stay in place carry no momentum: the advection term goes into the
     // velocity rows, linearised about u^n: nu L - u^n . grad
-    if (!mode_.lagrangian()) disc_.addConvection(P_, P_.u, -1.0 / s_.viscosity, rows_);
+    if (mode_.motion == Motion::Fixed) disc_.addConvection(P_, P_.u, -1.0 / s_.viscosity, rows_);
+    // ALE: the particles move du = shift/dt faster than the fluid, which is seen advected by -du: nu L + du . grad
+    if (mode_.ale()) disc_.addConvection(P_, w_.shift, 1.0 / (s_.viscosity * s_.dt), rows_);
   }
 
   void predict() {
@@ -327,13 +334,23 @@ private:
   }
 
   void advect() {
-    if (!mode_.lagrangian()) return;
+    if (!mode_.moving()) return;
     const int nf = disc_.numFluid();
     advectTrapezoidal(ExecSpace(), nf, 0.5 * s_.dt, cpoints(w_.x_old), w_.un, cpoints(P_.u), P_.x);
-    if (s_.shifting > 0.0) shift();
+    if (mode_.ale())
+      applyShift(ExecSpace(), nf, cpoints(w_.shift), P_.x);  // x^n + dt (u^n + u^{n+1})/2 + du dt: the fields need no update
+    else if (s_.shifting > 0.0)
+      shift();
     double m = maxSquaredDisplacement(ExecSpace(), nf, cpoints(P_.x), cpoints(w_.x_ref));
     MPI_Allreduce(MPI_IN_PLACE, &m, 1, MPI_DOUBLE, MPI_MAX, comm_);
     max_displacement_ = std::sqrt(m);
+  }
+
+  /// ALE: the shift of each particle for this step from the distribution at x^n (the pairs there).
+  void aleShift() {
+    disc_.halo().update(P_.x, true);
+    disc_.select(P_);
+    shiftParticles(ExecSpace(), disc_.neighborhood(), s_.shifting * s_.speed * s_.dt, w_.shift);
   }
 
   /// Shifting: particles pushed towards a uniform distribution, fields following to first

@@ -10,14 +10,17 @@
 /// (u = u_w) and the Neumann extension in the pressure system, and the fluid rows see them
 /// through the mirror (kernels/WallMirror.hpp); a periodic box skips all of it. Fixed particles
 /// (Eulerian form): the advection term joins the velocity rows, the constraint is
-/// div u^{n+1} = 0 where they are, and the geometry is computed once. Explicit viscous term
+/// div u^{n+1} = 0 where they are, and the geometry is computed once. ALE particles (periodic):
+/// they move with u + du, du the shifting velocity found at the step's start (a regular
+/// distribution), and the velocity rows carry the relative advection du . grad u, so the fields
+/// need no Taylor update after the move. Explicit viscous term
 /// (theta = 0, periodic and Lagrangian only): no Helmholtz matrix, u* from one Laplacian product.
 #include <string>
 
 namespace Isph {
 
 enum class Boundaries { Periodic, Walled };
-enum class Motion { Lagrangian, Fixed };
+enum class Motion { Lagrangian, Fixed, Ale };
 enum class ViscousTerm { Implicit, Explicit };
 /// How slip (Robin) walls are treated: the Robin profile through each mirrored pair, or Pan et
 /// al.'s continuous boundary force.
@@ -30,10 +33,12 @@ struct StepMode {
 
   bool walled() const { return boundaries == Boundaries::Walled; }
   bool lagrangian() const { return motion == Motion::Lagrangian; }
+  bool moving() const { return motion != Motion::Fixed; }  ///< Lagrangian or ALE: the geometry changes every step
+  bool ale() const { return motion == Motion::Ale; }
   bool implicitViscous() const { return viscous == ViscousTerm::Implicit; }
   /// The velocity rows differ from the pressure's Laplacian (the walls' mirror, the advection
   /// term), so the pressure keeps rows of its own.
-  bool separatePoissonRows() const { return walled() || !lagrangian(); }
+  bool separatePoissonRows() const { return walled() || !lagrangian(); }  // fixed and ALE: advection rows
 };
 
 /// The step a scene takes: walls if its particles have wall data, theta = 0 the explicit viscous term.
@@ -44,8 +49,10 @@ inline StepMode stepMode(bool walls, Motion motion, double theta) {
 /// Why a combination cannot run, naming the deck keys ("" if it can).
 inline std::string unsupported(const StepMode& m) {
   if (m.walled() && !m.implicitViscous()) return "time.theta = 0 (explicit viscous term) is for periodic scenes; walls need theta in [0.5, 1]";
-  if (!m.lagrangian() && !m.implicitViscous())
+  if (m.motion == Motion::Fixed && !m.implicitViscous())
     return "particles.move = false puts the advection term in the implicit velocity rows: it needs time.theta in [0.5, 1]";
+  if (m.ale() && !m.implicitViscous()) return "particles.move = ale puts the relative advection in the implicit velocity rows: it needs time.theta in [0.5, 1]";
+  if (m.ale() && m.walled()) return "particles.move = ale is for periodic scenes so far (its shifting does not know walls yet): use lagrangian or fixed";
   return "";
 }
 

@@ -5,14 +5,14 @@ add_test(NAME driver.operators_scene
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_operators_scene.py $<TARGET_FILE:isph>
                  ${PROJECT_SOURCE_DIR}/drivers/scenes/operators_2d.yaml)
 set_tests_properties(driver.operators_scene PROPERTIES LABELS "driver;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}")
-foreach(mode convergence ranks stiff mls)
+foreach(mode convergence ranks stiff mls ale)
   add_test(NAME driver.taylor_green_${mode}
            COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_taylor_green.py $<TARGET_FILE:isph>
                    ${PROJECT_SOURCE_DIR}/drivers/scenes/taylor_green_2d.yaml ${mode})
   set_tests_properties(driver.taylor_green_${mode} PROPERTIES LABELS "driver;solver" ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 1200)
 endforeach()
 set_tests_properties(driver.taylor_green_ranks PROPERTIES LABELS "driver;solver;mpi" PROCESSORS 2)
-set_tests_properties(driver.taylor_green_mls PROPERTIES LABELS "driver;solver;mpi" PROCESSORS 2)
+set_tests_properties(driver.taylor_green_mls driver.taylor_green_ale PROPERTIES LABELS "driver;solver;mpi" PROCESSORS 2)
 add_test(NAME driver.abc_convergence
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_abc.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes/abc_3d.yaml)
 set_tests_properties(driver.abc_convergence PROPERTIES LABELS "driver;solver" ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 1200)

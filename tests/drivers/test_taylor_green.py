@@ -6,7 +6,10 @@
   stiff        Re = 0.01 at dt >= 50x the explicit viscous limit: stable, kinetic energy decays
                monotonically; halving dt (time error dominating) cuts the error >= 3x
   mls          MLS operators of order 4: velocity error order >= 3.5 over 24, 32, 48 at dt = 0.002,
-               10x below the corrected SPH operators' error at 48, the same at np = 1 and 2"""
+               10x below the corrected SPH operators' error at 48, the same at np = 1 and 2
+  ale          ALE particles: order >= 1.8 over 32 -> 128 with shifting 0.3; Re 100 (unit box, t = 2,
+               64 per side, shifting 0.05): error at cfl 1 within 2x and at cfl 2 within 4x of
+               cfl 0.25's, below the Lagrangian particles' at cfl 1; np = 2 equals np = 1"""
 import sys
 from flowtest import check, finish, order, run
 
@@ -82,6 +85,42 @@ elif mode == "mls":
             reports[np] = rep["error"]["velocity_rms_relative"]
     if len(reports) == 2:
         check(abs(reports[2] - reports[1]) <= 1e-6 * reports[1], f"mls4 np=2 error {reports[2]:.10e} equals np=1 {reports[1]:.10e} to 1e-6")
+elif mode == "ale":
+    # strong shifting (0.3): ALE particles keep the order, their fields moved by the velocity rows' relative advection
+    errors = {}
+    for r in (32, 64, 128):
+        code, rep, err = run(isph, deck, [f"resolution={r}", "particles.move=ale", "shifting.coefficient=0.3", "progress.every=0"])
+        check(code == 0 and rep and rep["valid"], f"ale resolution {r} runs and is valid {err[-300:] if code else ''}")
+        if rep:
+            errors[r] = rep["error"]["velocity_rms_relative"]
+            print(f"  ale, shifting 0.3, resolution {r}: velocity_rms_relative {errors[r]:.4e}")
+    if len(errors) == 3:
+        o = order(errors[32], errors[128], 32, 128)
+        check(o >= 1.8, f"ale velocity error order {o:.2f} >= 1.8 over 32 -> 128 with shifting 0.3")
+    # large steps (the MLS/ALE issue's case at 64 per side): Re 100 in the unit box to t = 2, shifting 0.05
+    re100 = ["domain.length=1", "fluid.viscosity=0.01", "time.end=2", "resolution=64", "shifting.coefficient=0.05", "progress.every=0"]
+    ale = {}
+    for cfl in (0.25, 1, 2):
+        code, rep, err = run(isph, deck, re100 + ["particles.move=ale", f"time.cfl={cfl}"])
+        check(code == 0 and rep and rep["valid"], f"ale Re 100 cfl {cfl} runs and is valid {err[-300:] if code else ''}")
+        if rep:
+            ale[cfl] = rep["error"]["velocity_rms_relative"]
+            print(f"  ale, Re 100, cfl {cfl}: velocity_rms_relative {ale[cfl]:.4e}, {rep['steps']} steps")
+    code, lag, err = run(isph, deck, re100 + ["particles.move=lagrangian", "time.cfl=1"])
+    if len(ale) == 3:
+        check(ale[1] <= 2 * ale[0.25], f"ale at cfl 1: error {ale[1]:.3e} within 2x of cfl 0.25's {ale[0.25]:.3e} ({ale[1] / ale[0.25]:.2f}x)")
+        check(ale[2] <= 4 * ale[0.25], f"ale at cfl 2: error {ale[2]:.3e} within 4x of cfl 0.25's ({ale[2] / ale[0.25]:.2f}x)")
+        if lag:
+            e = lag["error"]["velocity_rms_relative"]
+            check(ale[1] < e, f"at cfl 1 ale's error {ale[1]:.3e} is below the Lagrangian particles' {e:.3e} (their shifting's Taylor update)")
+    reports = {}
+    for np in (1, 2):
+        code, rep, err = run(isph, deck, ["resolution=40", "time.end=0.2", "particles.move=ale", "shifting.coefficient=0.1", "progress.every=0"], np=np)
+        check(code == 0 and rep and rep["valid"], f"ale np={np} runs and is valid {err[-300:] if code else ''}")
+        if rep:
+            reports[np] = rep["error"]["velocity_rms_relative"]
+    if len(reports) == 2:
+        check(abs(reports[2] - reports[1]) <= 1e-6 * reports[1], f"ale np=2 error {reports[2]:.10e} equals np=1 {reports[1]:.10e} to 1e-6")
 else:
     sys.exit(f"unknown mode {mode}")
 finish(f"taylor_green {mode}")
