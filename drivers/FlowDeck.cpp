@@ -168,8 +168,8 @@ void flowParameters(Teuchos::ParameterList& p, double viscosity, double time_end
   p.sublist("particles")
       .set("move", std::string("lagrangian"),
            "lagrangian (or true): particles move with the flow; fixed (or false): they stay on their lattice and the advection term joins the "
-           "implicit velocity rows (steady or slowly varying flows, e.g. Stokes flow); ale (periodic scenes): they move with the flow plus the "
-           "shifting velocity (shifting.coefficient) and the velocity rows carry the relative advection");
+           "implicit velocity rows (steady or slowly varying flows, e.g. Stokes flow); ale: they move with the flow plus the "
+           "shifting velocity (shifting.coefficient; along the walls near them) and the velocity rows carry the relative advection");
   p.sublist("partition").set("imbalance", 1.2, "repartition with Zoltan2 when max/mean particles per rank exceeds this");
   p.sublist("progress").set("every", 10, "a progress line on stderr every this many steps (0: none)");
   p.sublist("output").set("every", 0, "HDF5 + XDMF particle output every this many steps (0: none; needs --output)");

@@ -5,34 +5,72 @@
 /// rbar_i the mean neighbour distance: pushes particles away from their closest neighbours,
 /// keeping the distribution regular under Lagrangian advection. The sum grows as 1/r^2 for
 /// nearly coincident pairs, so each shift is capped at `max_fraction` rbar_i (without the cap a
-/// lattice perturbed by half a spacing blew up in one step).
+/// lattice perturbed by half a spacing blew up in one step). Near walls (shiftParticlesAlongWalls)
+/// the wall particles push like fluid ones, and a fluid particle with wall neighbours moves only
+/// along the wall: the component of its shift along the mean of its wall neighbours' normals is
+/// removed, so no shift crosses a wall or piles particles against it.
 #include "PairLoop.hpp"
 
 namespace Isph {
 
+namespace Detail {
+/// Row i's shift; with Walls, only along the wall its wall neighbours (kind 1) describe.
+template <bool Walls, int Dim, class MemSpace, class Kind, class Normals>
+KOKKOS_INLINE_FUNCTION void shiftAt(const Neighborhood<Dim, MemSpace>& nb, double amplitude, double max_fraction, const Kind& kind, const Normals& normal,
+                                    int i, double (&s)[Dim]) {
+  double mean = 0.0, n[Dim] = {};
+  int count = 0;
+  nb.forPairs(i, [&](size_t, int j, const double(&)[Dim], double rn) {
+    mean += rn;
+    ++count;
+    if constexpr (Walls) {
+      if (kind(j) == 1)
+        for (int d = 0; d < Dim; ++d) n[d] += normal(j, d);
+    }
+  });
+  for (int d = 0; d < Dim; ++d) s[d] = 0.0;
+  if (count == 0) return;
+  mean /= count;
+  nb.forPairs(i, [&](size_t, int, const double(&r)[Dim], double rn) {
+    const double f = mean * mean / (rn * rn) / rn;  // (rbar/r)^2 e, e = r/|r|
+    for (int d = 0; d < Dim; ++d) s[d] += f * r[d];
+  });
+  double len2 = 0.0;
+  for (int d = 0; d < Dim; ++d) len2 += amplitude * amplitude * s[d] * s[d];
+  const double cap = max_fraction * mean, scale = len2 > cap * cap ? cap / Math::sqrt(len2) : 1.0;
+  for (int d = 0; d < Dim; ++d) s[d] *= scale * amplitude;
+  double n2 = 0.0, sn = 0.0;
+  for (int d = 0; d < Dim; ++d) n2 += n[d] * n[d];
+  if (!Walls || !(n2 > 0.0)) return;
+  for (int d = 0; d < Dim; ++d) sn += s[d] * n[d];
+  for (int d = 0; d < Dim; ++d) s[d] -= sn / n2 * n[d];
+}
+}  // namespace Detail
+
 template <class ExecSpace, int Dim>
 void shiftParticles(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, double amplitude,
                     const PointView<Dim, typename ExecSpace::memory_space>& shift, double max_fraction = 0.1) {
+  using Mem = typename ExecSpace::memory_space;
   Kokkos::parallel_for(
       "Isph::ParticleShift", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
-        double mean = 0.0;
-        int count = 0;
-        nb.forPairs(i, [&](size_t, int, const double(&)[Dim], double rn) {
-          mean += rn;
-          ++count;
-        });
-        double s[Dim] = {};
-        if (count > 0) {
-          mean /= count;
-          nb.forPairs(i, [&](size_t, int, const double(&r)[Dim], double rn) {
-            const double f = mean * mean / (rn * rn) / rn;  // (rbar/r)^2 e, e = r/|r|
-            for (int d = 0; d < Dim; ++d) s[d] += f * r[d];
-          });
-        }
-        double len2 = 0.0;
-        for (int d = 0; d < Dim; ++d) len2 += amplitude * amplitude * s[d] * s[d];
-        const double cap = max_fraction * mean, scale = len2 > cap * cap ? cap / Math::sqrt(len2) : 1.0;
-        for (int d = 0; d < Dim; ++d) shift(i, d) = scale * amplitude * s[d];
+        double s[Dim];
+        Detail::shiftAt<false, Dim, Mem>(nb, amplitude, max_fraction, 0, 0, i, s);
+        for (int d = 0; d < Dim; ++d) shift(i, d) = s[d];
+      });
+}
+
+/// The rows of nb are fluid particles; kind and normal cover every particle (1: a wall, with its normal).
+template <class ExecSpace, int Dim>
+void shiftParticlesAlongWalls(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, double amplitude,
+                              const Kokkos::View<const int*, typename ExecSpace::memory_space>& kind,
+                              const ConstPointView<Dim, typename ExecSpace::memory_space>& normal,
+                              const PointView<Dim, typename ExecSpace::memory_space>& shift, double max_fraction = 0.1) {
+  using Mem = typename ExecSpace::memory_space;
+  Kokkos::parallel_for(
+      "Isph::ParticleShift::alongWalls", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
+        double s[Dim];
+        Detail::shiftAt<true, Dim, Mem>(nb, amplitude, max_fraction, kind, normal, i, s);
+        for (int d = 0; d < Dim; ++d) shift(i, d) = s[d];
       });
 }
 

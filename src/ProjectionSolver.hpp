@@ -350,7 +350,11 @@ private:
   void aleShift() {
     disc_.halo().update(P_.x, true);
     disc_.select(P_);
-    shiftParticles(ExecSpace(), disc_.neighborhood(), s_.shifting * s_.speed * s_.dt, w_.shift);
+    const double amplitude = s_.shifting * s_.speed * s_.dt;
+    if (!mode_.walled()) return shiftParticles(ExecSpace(), disc_.neighborhood(), amplitude, w_.shift);
+    Neighborhood<Dim, MemSpace> fluid = disc_.neighborhood();  // walls stay: the fluid rows only, moving along the walls near them
+    fluid.n_rows = disc_.numFluid();
+    shiftParticlesAlongWalls(ExecSpace(), fluid, amplitude, Kokkos::View<const int*, MemSpace>(P_.kind), cpoints(P_.normal), w_.shift);
   }
 
   /// Shifting: particles pushed towards a uniform distribution, fields following to first

@@ -10,7 +10,7 @@
 /// (u = u_w) and the Neumann extension in the pressure system, and the fluid rows see them
 /// through the mirror (kernels/WallMirror.hpp); a periodic box skips all of it. Fixed particles
 /// (Eulerian form): the advection term joins the velocity rows, the constraint is
-/// div u^{n+1} = 0 where they are, and the geometry is computed once. ALE particles (periodic):
+/// div u^{n+1} = 0 where they are, and the geometry is computed once. ALE particles:
 /// they move with u + du, du the shifting velocity found at the step's start (a regular
 /// distribution), and the velocity rows carry the relative advection du . grad u, so the fields
 /// need no Taylor update after the move. Explicit viscous term
@@ -52,7 +52,6 @@ inline std::string unsupported(const StepMode& m) {
   if (m.motion == Motion::Fixed && !m.implicitViscous())
     return "particles.move = false puts the advection term in the implicit velocity rows: it needs time.theta in [0.5, 1]";
   if (m.ale() && !m.implicitViscous()) return "particles.move = ale puts the relative advection in the implicit velocity rows: it needs time.theta in [0.5, 1]";
-  if (m.ale() && m.walled()) return "particles.move = ale is for periodic scenes so far (its shifting does not know walls yet): use lagrangian or fixed";
   return "";
 }
 

@@ -72,7 +72,6 @@ cases = [
     ([tg, "--set", "particles.move=sideways"], "particles.move must be lagrangian, ale, fixed, true or false"),
     ([tg, "--set", "particles.move=ale"], "particles.move: ale needs shifting.coefficient > 0"),
     ([tg, "--set", "particles.move=ale", "--set", "shifting.coefficient=0.05", "--set", "time.theta=0"], "particles.move = ale puts the relative advection"),
-    ([poiseuille, "--set", "particles.move=ale", "--set", "shifting.coefficient=0.05"], "particles.move = ale is for periodic scenes so far"),
     ([deck(TG + "  particles:\n    move: 3\n")], "'particles.move' expects a string"),
     ([tg, "--set", "discretization.operators=gmls"], "discretization.operators must be sph_corrected or mls"),
     ([tg, "--set", "discretization.order=4"], "sph_corrected operators are second order"),

@@ -9,7 +9,8 @@ usage: test_walls.py ISPH SCENES_DIR MODE, MODE one of
             checkpoint ends bit for bit where the uninterrupted one does (wall data migrate)
   cavity    Re 100 within 0.02 of Ghia et al. at 64 particles per side (the issue asks it at 128:
             perf/refinement_study.py --cavity 32,64,128); Lagrangian particles stop with a diagnosis
-  cylinders drag F/(mu U) within 3% of Sangani & Acrivos at c = 0.1 and 0.2 (80 per cell)
+  cylinders drag F/(mu U) within 3% of Sangani & Acrivos at c = 0.1 and 0.2 (80 per cell); ALE
+            particles give the fixed particles' drag within 1%
   duct      3D duct: error < 2.5% at 16 across, order >= 1.5 from 8 to 16
   stiff     walled boxes at 99x the explicit viscous limit: a closed box under a body force stays
             at rest; the cavity (CFL 88) reaches Ghia's profile within 0.05
@@ -106,6 +107,7 @@ elif mode == "cavity":
           f"Lagrangian cavity either stays accurate or stops with a diagnosis: exit {code}, {r.get('failure') if r else err[-200:]}")
 
 elif mode == "cylinders":
+    fixed = None
     for c in (0.1, 0.2):
         code, r, err = run(isph, deck("cylinder_array_2d"), quiet + [f"cylinder.solid_fraction={c}"])
         check(code == 0 and r is not None, f"cylinder_array_2d c={c} runs {err[-300:] if code else ''}")
@@ -113,6 +115,14 @@ elif mode == "cylinders":
             d = r["error"]["drag"]
             print(f"  c={c}: F/(mu U) {d['F_over_mu_U']:.3f} vs {d['sangani_acrivos']}, {r['time']['total_s']:.1f} s")
             check(abs(d["relative_error"]) < 0.03, f"drag at c={c} within {100 * d['relative_error']:.2f}% of Sangani & Acrivos (< 3%)")
+            if c == 0.1:
+                fixed = d["F_over_mu_U"]
+    # ALE particles (moving, shifted along the walls near them) give the fixed particles' drag
+    code, r, err = run(isph, deck("cylinder_array_2d"), quiet + ["cylinder.solid_fraction=0.1", "particles.move=ale", "shifting.coefficient=0.05"])
+    check(code == 0 and r is not None and r["valid"], f"cylinder_array_2d with ALE particles runs and is valid {err[-300:] if code else ''}")
+    if r and fixed:
+        f = r["error"]["drag"]["F_over_mu_U"]
+        check(abs(f - fixed) <= 0.01 * fixed, f"ALE drag F/(mu U) {f:.4f} within 1% of the fixed particles' {fixed:.4f}")
 
 elif mode == "duct":
     errs = {}

@@ -8,6 +8,7 @@
 #include <kernels/LaplacianCorrection.hpp>
 #include <kernels/MirroredVelocityGradient.hpp>
 #include <kernels/NeighborList.hpp>
+#include <kernels/ParticleShift.hpp>
 #include <kernels/Volume.hpp>
 #include <kernels/WallDistance.hpp>
 #include <kernels/WallRows.hpp>
@@ -217,4 +218,48 @@ TYPED_TEST(WallTest, GradientAndDivergenceInOnePassMatchTheSeparateKernels) {
     const double trace = g(i, 0, 0) + g(i, 1, 1);
     ASSERT_NEAR(d(i), trace, 1e-12 * (1.0 + std::abs(g(i, 0, 0)) + std::abs(g(i, 1, 1)))) << "row " << i;
   }
+}
+
+TYPED_TEST(WallTest, ShiftingAlongWallsHasNoNormalComponentAndIsUnchangedAwayFromThem) {
+  using Mem = typename TypeParam::memory_space;
+  TypeParam space;
+  Channel<TypeParam> c(16, 0.0, 0.0, -1.0, 0.0, -1.0);
+  // perturb the fluid (and their periodic images alike: a function of position periodic in x)
+  const auto x = c.x;
+  const auto kind = c.kind;
+  const double dx = c.dx;
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<TypeParam>(space, 0, c.total), KOKKOS_LAMBDA(int k) {
+        if (kind(k) != 0) return;
+        const double px = x(k, 0), py = x(k, 1);
+        x(k, 0) += 0.2 * dx * Kokkos::Experimental::sin(6.0 * M_PI * py);
+        x(k, 1) += 0.2 * dx * Kokkos::Experimental::sin(2.0 * M_PI * px) * Kokkos::Experimental::sin(M_PI * py);
+      });
+  const auto list = buildNeighborList(space, ConstPointView<2, Mem>(x), c.n_fluid, c.total, c.w.radius());
+  const Neighborhood<2, Mem> nb(x, list);
+  PointView<2, Mem> plain("Isph::Test::plain", c.n_fluid), along("Isph::Test::along", c.n_fluid);
+  shiftParticles(space, nb, 0.01, plain);
+  shiftParticlesAlongWalls(space, nb, 0.01, Kokkos::View<const int*, Mem>(kind), ConstPointView<2, Mem>(c.normal), along);
+  const auto hp = IsphTest::toHost(plain);
+  const auto ha = IsphTest::toHost(along);
+  const auto hx = IsphTest::toHost(x);
+  const double reach = c.w.radius() + 0.5 * dx;  // the wall layer's top sits at y = 0 (bottom) and 1 (top)
+  int near = 0, far = 0, pushed = 0;
+  for (int i = 0; i < c.n_fluid; ++i) {
+    const double y = hx(i, 1);
+    const bool by_wall = y < c.w.radius() - 0.5 * dx || y > 1.0 - c.w.radius() + 0.5 * dx;  // some wall particle within the support
+    if (by_wall) {
+      ++near;
+      EXPECT_LE(std::abs(ha(i, 1)), 1e-15 * (std::abs(hp(i, 1)) + 1e-300) + 1e-18) << "row " << i << " at y = " << y;
+      EXPECT_EQ(ha(i, 0), hp(i, 0)) << "the tangential part stays";
+      pushed += std::abs(hp(i, 1)) > 1e-6 * dx;
+    } else if (y > reach && y < 1.0 - reach) {
+      ++far;
+      EXPECT_EQ(ha(i, 0), hp(i, 0));
+      EXPECT_EQ(ha(i, 1), hp(i, 1));
+    }
+  }
+  EXPECT_GT(near, 0);
+  EXPECT_GT(far, 0);
+  EXPECT_GT(pushed, 0) << "the plain shift has a normal component near the walls, which the wall-aware one removes";
 }
