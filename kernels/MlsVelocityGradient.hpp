@@ -29,18 +29,30 @@ KOKKOS_INLINE_FUNCTION void mlsVelocityGradientAt(const Neighborhood<Dim, MemSpa
 }
 }  // namespace Detail
 
+namespace Detail {
+/// The launch both entry points share: gu everywhere, div v too if Second.
+template <bool Second, class ExecSpace, int Dim, int Order, class Kernel>
+void mlsVelocityGradientLaunch(const char* label, const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, const Kernel& w,
+                               const MlsOperators<Dim, Order, typename ExecSpace::memory_space>& ops,
+                               const ConstPointView<Dim, typename ExecSpace::memory_space>& u, const TensorView<Dim, typename ExecSpace::memory_space>& gu,
+                               const ConstPointView<Dim, typename ExecSpace::memory_space>& v, const ScalarView<typename ExecSpace::memory_space>& div) {
+  using Mem = typename ExecSpace::memory_space;
+  Kokkos::parallel_for(
+      label, Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
+        double g[Dim][Dim], d;
+        mlsVelocityGradientAt<Second, Dim, Order, Mem>(nb, w, ops, u, v, i, g, d);
+        for (int a = 0; a < Dim; ++a)
+          for (int c = 0; c < Dim; ++c) gu(i, a, c) = g[a][c];
+        if constexpr (Second) div(i) = d;
+      });
+}
+}  // namespace Detail
+
 template <class ExecSpace, int Dim, int Order, class Kernel>
 void mlsVelocityGradient(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, const Kernel& w,
                          const MlsOperators<Dim, Order, typename ExecSpace::memory_space>& ops, const ConstPointView<Dim, typename ExecSpace::memory_space>& u,
                          const TensorView<Dim, typename ExecSpace::memory_space>& gu) {
-  using Mem = typename ExecSpace::memory_space;
-  Kokkos::parallel_for(
-      "Isph::MlsVelocityGradient", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
-        double g[Dim][Dim], unused;
-        Detail::mlsVelocityGradientAt<false, Dim, Order, Mem>(nb, w, ops, u, u, i, g, unused);
-        for (int a = 0; a < Dim; ++a)
-          for (int c = 0; c < Dim; ++c) gu(i, a, c) = g[a][c];
-      });
+  Detail::mlsVelocityGradientLaunch<false>("Isph::MlsVelocityGradient", space, nb, w, ops, u, gu, u, ScalarView<typename ExecSpace::memory_space>());
 }
 
 template <class ExecSpace, int Dim, int Order, class Kernel>
@@ -48,15 +60,7 @@ void mlsGradientAndDivergence(const ExecSpace& space, const Neighborhood<Dim, ty
                               const MlsOperators<Dim, Order, typename ExecSpace::memory_space>& ops,
                               const ConstPointView<Dim, typename ExecSpace::memory_space>& u, const TensorView<Dim, typename ExecSpace::memory_space>& gu,
                               const ConstPointView<Dim, typename ExecSpace::memory_space>& v, const ScalarView<typename ExecSpace::memory_space>& div) {
-  using Mem = typename ExecSpace::memory_space;
-  Kokkos::parallel_for(
-      "Isph::MlsGradientAndDivergence", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
-        double g[Dim][Dim], d;
-        Detail::mlsVelocityGradientAt<true, Dim, Order, Mem>(nb, w, ops, u, v, i, g, d);
-        for (int a = 0; a < Dim; ++a)
-          for (int c = 0; c < Dim; ++c) gu(i, a, c) = g[a][c];
-        div(i) = d;
-      });
+  Detail::mlsVelocityGradientLaunch<true>("Isph::MlsGradientAndDivergence", space, nb, w, ops, u, gu, v, div);
 }
 
 }  // namespace Isph

@@ -13,6 +13,7 @@
 #include <kernels/PeriodicImages.hpp>
 #include <kernels/Volume.hpp>
 #include <kernels/WendlandC2.hpp>
+#include "Timing.hpp"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -33,25 +34,8 @@ struct Options {
   bool yaml = false;
 };
 
-struct Stat {
-  double min, median, max;
-};
-Stat stats(std::vector<double> t) {
-  std::sort(t.begin(), t.end());
-  return {t.front(), t[t.size() / 2], t.back()};
-}
-
-template <class F> Stat timeIt(int repeats, const F& f) {
-  std::vector<double> t;
-  for (int r = 0; r < repeats; ++r) {
-    Kokkos::fence();
-    const auto a = std::chrono::steady_clock::now();
-    f();
-    Kokkos::fence();
-    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
-  }
-  return stats(t);
-}
+using IsphPerf::Stat;
+using IsphPerf::timeIt;
 
 struct Row {
   std::string space;

@@ -16,6 +16,7 @@
 #include <kernels/PeriodicImages.hpp>
 #include <kernels/Volume.hpp>
 #include <kernels/WendlandC2.hpp>
+#include "Timing.hpp"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -31,16 +32,7 @@ using Mem = Space::memory_space;
 namespace {
 
 template <class F> double medianSeconds(int repeats, const F& f) {
-  std::vector<double> t;
-  for (int r = 0; r < repeats; ++r) {
-    Kokkos::fence();
-    const auto a = std::chrono::steady_clock::now();
-    f();
-    Kokkos::fence();
-    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
+  return IsphPerf::timeIt(repeats, f).median;
 }
 
 template <int Dim> struct Lattice {
