@@ -108,8 +108,9 @@ template <class Solver> void checkTwoSteps(Solver& solver) {
   }
 }
 
-/// Taylor-Green on a periodic lattice, with the corrected SPH operators (mls_order 0) or MLS.
-void taylorGreen(int mls_order) {
+/// Taylor-Green on a periodic lattice, with the corrected SPH operators (mls_order 0) or MLS,
+/// Lagrangian or ALE particles.
+void taylorGreen(int mls_order, Motion motion = Motion::Lagrangian) {
   const int m = 32;
   const double L = 2.0 * M_PI, dx = L / m;
   const Box<2> box{{0.0, 0.0}, {L, L}, {true, true}};
@@ -129,8 +130,10 @@ void taylorGreen(int mls_order) {
   }
   ProjectionSettings s;
   s.dt = 0.02;
-  s.skin = 1.0 * dx;  // no rebuild for the recorded steps: they move < 0.2 dx each
+  s.skin = (motion == Motion::Ale ? 2.0 : 1.0) * dx;  // no rebuild for the recorded steps: they move < 0.2 dx each (ALE: plus its shift bound)
   s.mls_order = mls_order;
+  s.motion = motion;
+  s.shifting = motion == Motion::Ale ? 0.05 : 0.0;
   PhaseTimer timer(projectionPhases());
   ProjectionSolver<2, WendlandC2<2>> solver(MPI_COMM_WORLD, box, WendlandC2<2>(1.5 * dx), s, systemParams(), systemParams(), std::move(P), timer);
   checkTwoSteps(solver);
@@ -141,6 +144,9 @@ TEST(StepHygiene, NoDeepCopyOrLargeAllocationAfterTheFirstStep) {
 }
 TEST(StepHygiene, MlsOperators) {
   taylorGreen(4);
+}
+TEST(StepHygiene, AleParticles) {
+  taylorGreen(0, Motion::Ale);
 }
 
 /// A channel with a moving wall (the wall rows, the mirror, the Neumann rows), Lagrangian and with
