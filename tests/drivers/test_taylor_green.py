@@ -9,7 +9,7 @@
                10x below the corrected SPH operators' error at 48, the same at np = 1 and 2
   ale          ALE particles: order >= 1.8 over 32 -> 128 with shifting 0.3; Re 100 (unit box, t = 2,
                64 per side, shifting 0.05): error at cfl 1 within 2x and at cfl 2 within 4x of
-               cfl 0.25's, below the Lagrangian particles' at cfl 1; np = 2 equals np = 1"""
+               cfl 0.25's, below the Lagrangian particles' at cfl 1; np = 2 and 4 equal np = 1"""
 import sys
 from flowtest import check, finish, order, run
 
@@ -114,13 +114,14 @@ elif mode == "ale":
             e = lag["error"]["velocity_rms_relative"]
             check(ale[1] < e, f"at cfl 1 ale's error {ale[1]:.3e} is below the Lagrangian particles' {e:.3e} (their shifting's Taylor update)")
     reports = {}
-    for np in (1, 2):
+    for np in (1, 2, 4):
         code, rep, err = run(isph, deck, ["resolution=40", "time.end=0.2", "particles.move=ale", "shifting.coefficient=0.1", "progress.every=0"], np=np)
         check(code == 0 and rep and rep["valid"], f"ale np={np} runs and is valid {err[-300:] if code else ''}")
         if rep:
             reports[np] = rep["error"]["velocity_rms_relative"]
-    if len(reports) == 2:
-        check(abs(reports[2] - reports[1]) <= 1e-6 * reports[1], f"ale np=2 error {reports[2]:.10e} equals np=1 {reports[1]:.10e} to 1e-6")
+    for np in (2, 4):
+        if 1 in reports and np in reports:
+            check(abs(reports[np] - reports[1]) <= 1e-6 * reports[1], f"ale np={np} error {reports[np]:.10e} equals np=1 {reports[1]:.10e} to 1e-6")
 else:
     sys.exit(f"unknown mode {mode}")
 finish(f"taylor_green {mode}")
