@@ -347,12 +347,16 @@ private:
   }
 
   /// ALE: the shift of each particle for this step from the distribution at x^n (the pairs there).
-  void aleShift() {
+  void aleShift() { shiftDisplacement(mode_.walled()); }
+
+  /// w_.shift for the fluid rows from the pairs where the particles are now; along_walls: the
+  /// walls push and the fluid near them moves only along them (the walls stay).
+  void shiftDisplacement(bool along_walls) {
     disc_.halo().update(P_.x, true);
     disc_.select(P_);
     const double amplitude = s_.shifting * s_.speed * s_.dt;
-    if (!mode_.walled()) return shiftParticles(ExecSpace(), disc_.neighborhood(), amplitude, w_.shift);
-    Neighborhood<Dim, MemSpace> fluid = disc_.neighborhood();  // walls stay: the fluid rows only, moving along the walls near them
+    if (!along_walls) return shiftParticles(ExecSpace(), disc_.neighborhood(), amplitude, w_.shift);
+    Neighborhood<Dim, MemSpace> fluid = disc_.neighborhood();
     fluid.n_rows = disc_.numFluid();
     shiftParticlesAlongWalls(ExecSpace(), fluid, amplitude, Kokkos::View<const int*, MemSpace>(P_.kind), cpoints(P_.normal), w_.shift);
   }
@@ -361,9 +365,7 @@ private:
   /// order (gradients before the move).
   void shift() {
     const int nf = disc_.numFluid();
-    disc_.halo().update(P_.x, true);
-    disc_.select(P_);  // the pairs within the support where the particles are now, not at the midpoint
-    shiftParticles(ExecSpace(), disc_.neighborhood(), s_.shifting * s_.speed * s_.dt, w_.shift);
+    shiftDisplacement(false);  // at the positions after the move, not at the midpoint
     disc_.halo().update(P_.p);
     disc_.gradient(P_, P_.p, w_.grad);
     shiftScalar(ExecSpace(), nf, cpoints(w_.shift), cpoints(w_.grad), P_.p);
