@@ -11,6 +11,7 @@ add_executable(isph
   BenchmarkReport.cpp
   flows/PeriodicFlows.cpp
   flows/Channels.cpp
+  flows/OpenChannel.cpp
   flows/Cavity.cpp
   flows/CylinderArray.cpp)
 target_include_directories(isph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

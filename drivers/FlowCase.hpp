@@ -69,6 +69,7 @@ template <int Dim> struct FlowCase {
   double speed = 1.0;     ///< velocity scale U: time step from time.cfl, energy bound, shifting amplitude
   double reynolds = 0.0;  ///< reported
   double body_force[3] = {0.0, 0.0, 0.0};
+  bool open_boundaries = false;  ///< inflow and outflow particles (the pressure is then fixed at the outflow)
   EnergyKind energy = EnergyKind::Decaying;
 
   /// The energy the checks.energy_growth bound multiplies, and its name in a failure message.

@@ -56,6 +56,7 @@ void reportBody(YamlNode& r, const RunSummary& s, bool fom) {
     sv["loss_of_accuracy_accepted"] = its->accepted_loss;  // Belos said unconverged, b - A x met the tolerance
     sv["solve_s"] = its->solve_s;
   }
+  r["solver"]["poisson"]["null_space"] = s.poisson_null_space;
   r["memory"]["estimated_peak_bytes_per_rank"] = s.memory_estimate;
   r["memory"]["peak_bytes_max_rank"] = s.memory_peak;
   r["memory"]["baseline_bytes_max_rank"] = s.memory_baseline;

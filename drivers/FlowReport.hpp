@@ -29,6 +29,7 @@ struct RunSummary {
   std::vector<PhaseTimer::Stats> phases;
   IterationCount helmholtz, poisson;
   std::string helmholtz_preconditioner = "amg", poisson_preconditioner = "amg";
+  std::string poisson_null_space = "pin";  ///< pin, shift, or none (a regular system: an open boundary fixes the pressure)
   int rebuilds = 0, repartitions = 0;
   bool converged = true, finite = true, complete = true;
   std::string failure;

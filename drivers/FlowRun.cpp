@@ -43,7 +43,8 @@ template <int Dim> ProjectionSettings projectionSettings(const FlowSettings& s, 
   ps.mls_order = s.mls_order;
   ps.speed = c.speed;
   ps.neighbor_factor = s.neighbor_factor;
-  ps.singular_poisson = true;  // periodic, or walls with homogeneous Neumann: constants are in the null space
+  ps.open_boundaries = c.open_boundaries;
+  ps.singular_poisson = !c.open_boundaries;  // periodic, or walls with homogeneous Neumann: constants are in the null space
   ps.null_space = s.null_space;
   ps.null_space_shift = s.null_space_shift;
   for (int d = 0; d < 3; ++d) ps.body_force[d] = c.body_force[d];
@@ -245,6 +246,8 @@ RunSummary summarize(MPI_Comm comm, const std::string& scene, const FlowSettings
   sum.helmholtz_preconditioner = s.theta == 0.0 ? "none (explicit viscous term)"
                                                 : choiceName(helmholtzPreconditioner(s, plan.dt, solver.discretization().kernel().h), preconditionerTypes());
   sum.poisson_preconditioner = choiceName(s.poisson_preconditioner, preconditionerTypes());
+  const auto ns = solver.systems().nullSpace().kind;
+  sum.poisson_null_space = ns == NullSpaceTreatment::Kind::None ? "none" : ns == NullSpaceTreatment::Kind::Shift ? "shift" : "pin";
   sum.memory_estimate = times.memory_estimate;
   sum.memory_peak = memoryHighWater(comm).max_rank_bytes;
   MPI_Allreduce(&times.memory_baseline, &sum.memory_baseline, 1, MPI_DOUBLE, MPI_MAX, comm);

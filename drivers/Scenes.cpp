@@ -13,6 +13,7 @@ std::unique_ptr<Scene> makeSlipChannelScene();
 std::unique_ptr<Scene> makeCavityScene();
 std::unique_ptr<Scene> makeCylinderArrayScene();
 std::unique_ptr<Scene> makeDuctScene();
+std::unique_ptr<Scene> makeOpenChannelScene();
 
 const std::map<std::string, SceneFactory>& sceneRegistry() {
   static const std::map<std::string, SceneFactory> registry{
@@ -26,6 +27,7 @@ const std::map<std::string, SceneFactory>& sceneRegistry() {
       {"cavity_2d", makeCavityScene},
       {"cylinder_array_2d", makeCylinderArrayScene},
       {"duct_3d", makeDuctScene},
+      {"open_channel_2d", makeOpenChannelScene},
   };
   return registry;
 }

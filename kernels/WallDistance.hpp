@@ -57,7 +57,7 @@ void computeWallDistance(const ExecSpace& space, const Neighborhood<Dim, typenam
         bool near_wall = false;
         double d = rc, psi = volume(i) * w.value(0.0);
         nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
-          if (kind(j) == 0) {
+          if (kind(j) != 1) {  // fluid, or an open boundary's particles (the fluid goes on there)
             psi += volume(i) * w.value(rn);
             return;
           }

@@ -17,6 +17,10 @@
 namespace Isph {
 
 struct WallMirror {
+  /// The slip of an open boundary's particles (inflow, outflow): no mirror, a neighbour is seen at
+  /// its own value (alpha = 0), which the boundary prescribes or extrapolates.
+  static constexpr double open = -2.0;
+
   double min_distance;          ///< lower bound of d_i
   bool per_pair = true;         ///< d_i from j's tangent plane (else the particle's own estimate)
   bool boundary_force = false;  ///< slip walls by the continuous boundary force (BoundaryForce.hpp): the Neumann mirror here
@@ -26,6 +30,7 @@ struct WallMirror {
 
   /// alpha for fluid distance d_i, wall depth d_j and the wall's Robin coefficient (< 0: no-slip).
   KOKKOS_INLINE_FUNCTION double alpha(double d_i, double d_j, double beta) const {
+    if (beta <= open) return 0.0;
     const double di = d_i > min_distance ? d_i : min_distance;
     if (beta < 0.0) return -d_j / di;
     if (boundary_force) return 1.0;

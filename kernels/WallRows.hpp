@@ -5,7 +5,8 @@
 /// - foldMirroredWalls (velocity): in fluid rows, a wall neighbour's value is the mirror
 ///   alpha f_i + gamma u_w (WallMirror.hpp): its coefficient moves to the diagonal (times alpha) and
 ///   to a known term b_i = sum a_k gamma u_w; wall rows become empty (the Helmholtz row is then
-///   the identity, u = u_w).
+///   the identity, u = u_w). An open boundary's neighbour (inflow, outflow) is a known value:
+///   the mirror's alpha = 0 (kernels/OpenBoundaries.hpp).
 /// - shepardWallRows (pressure, homogeneous Neumann): a wall row says p_i = the kernel-weighted
 ///   mean of its fluid neighbours (of all its neighbours if no fluid particle is in reach).
 #include "PairLoop.hpp"

@@ -46,6 +46,20 @@ struct CouetteStartup {
   double speed() const { return V0; }
 };
 
+/// Steady Poiseuille flow of mean velocity U between plates y = 0 and y = H, from an inflow at
+/// x = 0 to an outflow at x = L held at p = 0 (density rho): u = 6 U y (H - y) / H^2,
+/// p = 12 rho nu U (L - x) / H^2.
+struct OpenPoiseuille {
+  static constexpr int dim = 2;
+  double U, nu, rho, H, L;
+  KOKKOS_INLINE_FUNCTION void velocity(const double (&x)[2], double, double (&u)[2]) const {
+    u[0] = 6.0 * U * x[1] * (H - x[1]) / (H * H);
+    u[1] = 0.0;
+  }
+  KOKKOS_INLINE_FUNCTION double pressure(const double (&x)[2], double) const { return 12.0 * rho * nu * U * (L - x[0]) / (H * H); }
+  double speed() const { return 1.5 * U; }
+};
+
 /// Steady Poiseuille flow with the Robin (partial slip) condition -du/dn = beta u on both plates:
 /// u = F / (2 nu) [y (H - y) + H / beta].
 struct SlipPoiseuille {

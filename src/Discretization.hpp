@@ -21,6 +21,7 @@
 #include <kernels/GradientCorrection.hpp>
 #include <kernels/LaplacianCorrection.hpp>
 #include <kernels/MirroredVelocityGradient.hpp>
+#include <kernels/OpenBoundaries.hpp>
 #include <kernels/Volume.hpp>
 #include <kernels/WallDistance.hpp>
 #include <kernels/WallRows.hpp>
@@ -185,6 +186,15 @@ public:
   /// Pressure rows of the wall particles: homogeneous Neumann by Shepard extension.
   void neumannWallRows(const Particles<Dim>& P, const ScalarView<MemSpace>& rows) const {
     shepardWallRows(ExecSpace(), nb_, n_fluid_, w_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.volume), rows);
+  }
+  /// Open boundaries: the outflow particles' velocities, the mean of their fluid neighbours' (Neumann).
+  void extrapolateOutflowVelocity(Particles<Dim>& P) const {
+    extrapolateOutflow(ExecSpace(), nb_, n_fluid_, w_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.volume), P.u);
+  }
+  /// Open boundaries: the outflow particles' pressure rows (Dirichlet at the plane, kernels/OpenBoundaries.hpp).
+  void outflowPressureRows(const Particles<Dim>& P, const ScalarView<MemSpace>& rows) const {
+    Isph::outflowPressureRows(ExecSpace(), nb_, n_fluid_, w_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.volume),
+                              ConstScalarView<MemSpace>(P.depth), ConstPointView<Dim, MemSpace>(P.normal), rows);
   }
 
 private:

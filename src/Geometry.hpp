@@ -18,8 +18,24 @@ struct Solid {
   double a[3] = {0, 0, 0};  ///< Plane: a point on it; BoxSolid: lower corner; Cylinder, Sphere: centre
   double b[3] = {0, 0, 0};  ///< Plane: unit normal into the fluid; BoxSolid: upper corner; Cylinder (3D): unit axis
   double radius = 0.0;
-  double velocity[3] = {0, 0, 0};  ///< wall velocity (tangential motion of a fixed surface)
+  double velocity[3] = {0, 0, 0};  ///< wall velocity (tangential motion of a fixed surface); inflow: the mean velocity
   double slip = -1.0;              ///< Robin coefficient beta (1/length); < 0: no-slip
+  /// What its boundary particles are: 1 a wall (Kind::Wall), or a plane's open boundary:
+  /// 2 inflow, 3 outflow (Kind::Inflow, Kind::Outflow; src/Particles.hpp).
+  int kind = 1;
+  /// Inflow profile: 0 uniform (plug); 1 a slot's developed profile across [span[0], span[1]]
+  /// along direction `across`, 1.5 (1 - s^2) times `velocity`, s in [-1, 1] (the same mean).
+  int profile = 0;
+  int across = 1;
+  double span[2] = {0.0, 1.0};
+
+  bool open() const { return kind != 1; }
+  /// The inflow velocity's factor at x (outside the span: the parabola continued, as a mirror would).
+  template <int Dim> KOKKOS_INLINE_FUNCTION double profileFactor(const double (&x)[Dim]) const {
+    if (profile == 0 || across < 0 || across >= Dim) return 1.0;
+    const double s = (2.0 * x[across] - span[0] - span[1]) / (span[1] - span[0]);
+    return 1.5 * (1.0 - s * s);
+  }
 };
 
 template <int Dim> struct SurfacePoint {

@@ -7,7 +7,10 @@
 
 namespace Isph {
 
-enum class Kind : int { Fluid = 0, Wall = 1 };
+/// Fluid particles are rows of every operator; the others are boundary particles in layers one
+/// kernel support thick: walls (a solid: mirrored), and an open boundary's inflow (prescribed
+/// velocity, Neumann pressure) and outflow (velocity extrapolated from the fluid, Dirichlet pressure).
+enum class Kind : int { Fluid = 0, Wall = 1, Inflow = 2, Outflow = 3 };
 
 template <int Dim> struct Particles {
   PointView<Dim, MemSpace> x;          ///< position (ghosts: shifted to their periodic image)
@@ -19,7 +22,7 @@ template <int Dim> struct Particles {
   Kokkos::View<int*, MemSpace> owner;  ///< owning rank (ghosts: where their values come from)
   // wall data, allocated only in scenes with walls (enableWalls())
   ScalarView<MemSpace> depth;       ///< walls: distance below the solid's surface; fluid: estimated distance to the wall
-  ScalarView<MemSpace> slip;        ///< walls: Robin coefficient beta (1/length); < 0: no-slip
+  ScalarView<MemSpace> slip;        ///< walls: Robin coefficient beta (1/length); < 0: no-slip; WallMirror::open: an open boundary
   PointView<Dim, MemSpace> normal;  ///< walls: unit normal of the surface, out of the solid
   int n_owned = 0;
   int n_ghost = 0;

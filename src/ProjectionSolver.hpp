@@ -324,6 +324,10 @@ private:
     correctVelocity(ExecSpace(), nf, s_.dt / s_.density, w_.ustar_cols, cpoints(w_.grad), P_.u);
     if (s_.singular_poisson) removeWeightedMean(P_.p);  // report pressure with zero mean
     disc_.halo().update(P_.u);
+    if (s_.open_boundaries) {  // the outflow's Neumann values from u^{n+1}, and to its ghosts
+      disc_.extrapolateOutflowVelocity(P_);
+      disc_.halo().update(P_.u);
+    }
     max_speed_ = maxSpeed(comm_, P_.n_owned, P_.u);
     if (!std::exchange(measure_divergence_, false)) return;
     // diagnostic: what is left of the constraint the projection imposed (see the class comment)
@@ -380,7 +384,9 @@ private:
     if (geometry_moved) disc_.wallDistances(P_);
     disc_.halo().update(P_.u);  // the ghost walls' velocities
     disc_.foldWalls(P_, rows_, w_.known);
-    if (geometry_moved) disc_.neumannWallRows(P_, w_.poisson_rows);
+    if (!geometry_moved) return;
+    disc_.neumannWallRows(P_, w_.poisson_rows);
+    if (s_.open_boundaries) disc_.outflowPressureRows(P_, w_.poisson_rows);  // Dirichlet: the Poisson system is regular
   }
 
   /// Records a failure (the first one) naming the step and phase; "" is no failure.

@@ -2,11 +2,13 @@
 #pragma once
 /// \brief Fluid and wall particles on one lattice of spacing dx filling the simulation box: a site
 /// outside every solid is fluid, a site inside a solid within `thickness` of its surface is a
-/// wall particle (depth, normal, velocity and slip of that solid), deeper sites are left out.
+/// wall particle (depth, normal, velocity and slip of that solid), or an inflow or outflow particle
+/// if that solid is an open boundary's plane (Solid::kind); deeper sites are left out.
 /// Created in parallel: each rank classifies a block of sites; fluid ids come first (0 ... Nf - 1),
 /// wall ids after them, both numbered in site order across ranks.
 #include "Geometry.hpp"
 #include "Particles.hpp"
+#include <kernels/WallMirror.hpp>
 #include <mpi.h>
 #include <stdexcept>
 
@@ -92,17 +94,19 @@ Particles<Dim> makeWalledParticles(MPI_Comm comm, const Box<Dim>& box, const Box
         double xi[Dim];
         site(first + i, xi);
         const SurfacePoint<Dim> sp = geometry.nearest(xi);
+        const double factor = c == 1 ? solids(sp.solid).template profileFactor<Dim>(xi) : 0.0;  // walls, plug inflow: 1
         for (int d = 0; d < Dim; ++d) {
           x(k, d) = xi[d];
-          u(k, d) = c == 1 ? solids(sp.solid).velocity[d] : 0.0;
+          u(k, d) = c == 1 ? factor * solids(sp.solid).velocity[d] : 0.0;
           normal(k, d) = c == 1 ? sp.normal[d] : 0.0;
         }
         p(k) = 0.0;
         V(k) = cell;  // walls keep the lattice volume; fluid volumes are computed every step
         depth(k) = c == 1 ? -sp.distance : 0.0;
-        slip(k) = c == 1 ? solids(sp.solid).slip : -1.0;
+        const int boundary = c == 1 ? solids(sp.solid).kind : static_cast<int>(Kind::Fluid);
+        slip(k) = boundary == static_cast<int>(Kind::Wall) ? solids(sp.solid).slip : (c == 1 ? WallMirror::open : -1.0);
         gid(k) = c == 0 ? static_cast<GO>(fluid_first + k) : static_cast<GO>(wall_first + (k - nf_local));
-        kind(k) = c == 0 ? static_cast<int>(Kind::Fluid) : static_cast<int>(Kind::Wall);
+        kind(k) = boundary;
         owner(k) = rank;
       });
   return P;

@@ -51,3 +51,7 @@ foreach(mode channels ranks cavity cylinders duct stiff leave_out)
 endforeach()
 set_tests_properties(driver.walls_ranks PROPERTIES LABELS "driver;walls;mpi" PROCESSORS 2)
 set_tests_properties(driver.walls_stiff PROPERTIES LABELS "driver;walls;robustness")
+# open boundaries: inflow and outflow against steady Poiseuille (issue: the bead pack, open boundaries)
+add_test(NAME driver.open_channel
+         COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_open.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes/open_channel_2d.yaml)
+set_tests_properties(driver.open_channel PROPERTIES LABELS "driver;walls;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900)
