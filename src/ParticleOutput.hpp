@@ -15,7 +15,7 @@ namespace Isph {
 struct OutputFields {
   std::vector<double> x, u, p;
   std::vector<long long> gid;
-  std::vector<int> rank, kind;  ///< kind: 0 fluid, 1 wall
+  std::vector<int> rank, kind;  ///< kind: 0 fluid, 1 wall, 2 inflow, 3 outflow (src/Particles.hpp)
 };
 
 /// Writes `fields` of every rank into `path` (collective); returns the global particle count.

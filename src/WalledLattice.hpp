@@ -37,7 +37,7 @@ Particles<Dim> makeWalledParticles(MPI_Comm comm, const Box<Dim>& box, const Box
       s /= m[d];
     }
   };
-  // 0 fluid, 1 wall, 2 left out, 3 fluid where there should be a wall
+  // 0 fluid, 1 a boundary particle (wall, inflow or outflow: the solid says), 2 left out, 3 fluid where there should be a wall
   Kokkos::View<int*, MemSpace> cls("Isph::WalledLattice::class", n);
   Kokkos::parallel_for(
       "Isph::WalledLattice::classify", Policy(0, n), KOKKOS_LAMBDA(int i) {
