@@ -2,6 +2,7 @@
 // runFlowCase(): any flow case through the projection solver, set up -> step loop -> report.
 // The only translation unit that instantiates the solver: once per dimension and kernel.
 #include "FlowCase.hpp"
+#include "RunSettings.hpp"
 #include "FlowReport.hpp"
 #include "ReportFiles.hpp"
 #include <src/Checkpoint.hpp>
@@ -14,58 +15,6 @@
 
 namespace Isph {
 namespace {
-
-/// The run's time step and step count: the steps land exactly on time.end (a benchmark runs
-/// its warm-up and timed steps at the wanted step).
-struct StepPlan {
-  double dt;
-  int steps;
-};
-
-StepPlan stepPlan(const FlowSettings& s, double dx, double speed) {
-  const double dt_wanted = s.dt > 0.0 ? s.dt : s.cfl * dx / speed;
-  if (s.benchmark) return {dt_wanted, s.benchmark->warmup_steps + s.benchmark->timed_steps};
-  const int steps = std::max(1, static_cast<int>(std::ceil(s.time_end / dt_wanted - 1e-9)));
-  return {s.time_end / steps, steps};
-}
-
-template <int Dim> ProjectionSettings projectionSettings(const FlowSettings& s, const FlowCase<Dim>& c, double dt, double dx) {
-  ProjectionSettings ps;
-  ps.dt = dt;
-  ps.theta = s.theta;
-  ps.viscosity = s.viscosity;
-  ps.density = s.density;
-  ps.skin = s.skin * dx;
-  ps.rebuild_every_step = s.rebuild_every_step;
-  ps.imbalance_threshold = s.imbalance;
-  ps.shifting = s.shifting;
-  ps.motion = s.motion;
-  ps.mls_order = s.mls_order;
-  ps.speed = c.speed;
-  ps.neighbor_factor = s.neighbor_factor;
-  ps.open_boundaries = c.open_boundaries;
-  ps.singular_poisson = !c.open_boundaries;  // periodic, or walls with homogeneous Neumann: constants are in the null space
-  ps.null_space = s.null_space;
-  ps.null_space_shift = s.null_space_shift;
-  for (int d = 0; d < 3; ++d) ps.body_force[d] = c.body_force[d];
-  ps.wall_distance = s.wall_distance;
-  ps.wall_min_distance = s.wall_min_distance * dx;
-  ps.wall_robin = s.wall_robin;
-  return ps;
-}
-
-/// The Helmholtz preconditioner: the deck's, or (auto) Chebyshev when the step is below
-/// helmholtzChebyshevLimit() explicit viscous limits 0.125 h^2/nu (a diagonally dominant matrix).
-PreconditionerType helmholtzPreconditioner(const FlowSettings& s, double dt, double h) {
-  const bool dominant = dt <= helmholtzChebyshevLimit() * 0.125 * h * h / s.viscosity;
-  return s.helmholtz_preconditioner.value_or(dominant ? PreconditionerType::Chebyshev : PreconditionerType::Amg);
-}
-
-Teuchos::ParameterList helmholtzParameters(const Teuchos::ParameterList& deck, const FlowSettings& s, double dt, double h) {
-  Teuchos::ParameterList p = deck.sublist("solver").sublist("helmholtz");
-  p.sublist("preconditioner").set("type", choiceName(helmholtzPreconditioner(s, dt, h), preconditionerTypes()));
-  return p;
-}
 
 /// The particles the run starts from: the case's initial state, or the checkpoint's (then
 /// `restart` and the initial energy `ke_initial` come from it too).

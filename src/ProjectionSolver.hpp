@@ -19,6 +19,7 @@
 #include "Discretization.hpp"
 #include "LinearSystems.hpp"
 #include "Migration.hpp"
+#include "ParticleMotion.hpp"
 #include "Partitioner.hpp"
 #include "PhaseTimer.hpp"
 #include "ProjectionSettings.hpp"
@@ -26,13 +27,10 @@
 #include "WeightedMean.hpp"
 #include "StepMode.hpp"
 #include "StepWork.hpp"
-#include <kernels/Advection.hpp>
 #include <kernels/FieldCopy.hpp>
 #include <kernels/HelmholtzRhs.hpp>
-#include <kernels/ParticleShift.hpp>
 #include <kernels/PeriodicWrap.hpp>
 #include <kernels/PoissonRhs.hpp>
-#include <kernels/ShiftCorrection.hpp>
 #include <kernels/StepStart.hpp>
 #include <kernels/VelocityCorrection.hpp>
 #include <array>
@@ -49,7 +47,7 @@ public:
                    const Teuchos::ParameterList& poisson, Particles<Dim> particles, PhaseTimer& timer, const RestartPoint& restart = {})
       : comm_(comm), box_(box), s_(s), mode_(stepMode(particles.hasWalls(), s.motion, s.theta)), P_(std::move(particles)),
         disc_(comm, box, w, s.skin, s.mls_order), sys_(comm, helmholtz, poisson, mode_.implicitViscous(), true), partitioner_(comm), timer_(timer),
-        time_(restart.time), steps_(restart.step) {
+        motion_(comm, s_, mode_, P_, disc_, w_), time_(restart.time), steps_(restart.step) {
     MPI_Comm_rank(comm, &rank_);
     MPI_Comm_size(comm, &ranks_);
     if (const std::string why = unsupported(mode_); !why.empty()) throw std::invalid_argument(why);
@@ -72,8 +70,8 @@ public:
     if (failed()) return;
     {
       auto t = timer_.time("advection");
-      if (mode_.ale()) aleShift();  // ALE: the shifting velocity du at x^n, for the move and the velocity rows
-      moveToMidpoint();
+      motion_.toMidpoint();  // ALE: with the shifting velocity du at x^n, for the move and the velocity rows
+      step_started_ = true;
     }
     {
       auto t = timer_.time("halo");
@@ -123,7 +121,7 @@ public:
     // 6. advection x^{n+1} = x^n + dt (u^n + u^{n+1}) / 2, then shifting
     {
       auto t = timer_.time("advection");
-      advect();
+      motion_.advect();
       fail("advection", escapeCheck(comm_, disc_.numFluid(), box_, P_.x, w_.x_old));
     }
     if (failed()) return;
@@ -160,7 +158,7 @@ public:
   std::pair<double, bool> reproducePoisson() {
     ColumnsView again("Isph::Projection::reproduce", P_.n_owned, 1);
     const auto st = sys_.solvePoisson(w_.b, again);
-    if (s_.singular_poisson) removeWeightedMean(Kokkos::subview(again, Kokkos::ALL(), 0));
+    if (s_.singularPoisson()) removeWeightedMean(Kokkos::subview(again, Kokkos::ALL(), 0));
     return {relativeMaxDifference(comm_, P_.n_owned, again, w_.dp_cols), st.iterations == last_poisson_iterations_};
   }
   const LinearSystems& systems() const { return sys_; }  ///< the implicit systems (their levels, for the bandwidth model)
@@ -182,22 +180,8 @@ private:
 
   /// The constraint's dt/2 tr(grad u grad u) term: zero for fixed particles (div u^{n+1} = 0 where they are).
   double constraintHalfDt() const { return mode_.moving() ? 0.5 * s_.dt : 0.0; }
-  /// How far ALE's shift may move a particle in a step (kernels/ParticleShift.hpp caps it at 0.1 of
-  /// the mean neighbour distance, below the support radius).
-  double shiftBound() const { return mode_.ale() ? 0.1 * disc_.kernel().radius() : 0.0; }
-
-  /// The list must hold every pair within the support at the step's midpoint positions.
-  bool rebuildDue() const {
-    if (!mode_.moving()) return force_rebuild_;  // fixed particles: one list for the whole run
-    return force_rebuild_ || s_.rebuild_every_step || 2.0 * (max_displacement_ + 0.5 * (s_.dt * max_speed_ + shiftBound())) >= skin_;
-  }
-
-  void moveToMidpoint() {
-    const int moving = mode_.moving() ? disc_.numFluid() : 0;  // walls stay where they are
-    beginStep(ExecSpace(), P_.n_owned, moving, 0.5 * s_.dt, P_.x, cpoints(P_.u), ConstScalarView<MemSpace>(P_.p), w_.x_old, w_.un, w_.p_old);
-    if (mode_.ale()) applyShift(ExecSpace(), moving, cpoints(w_.shift), P_.x, 0.5);  // half of du dt by the midpoint
-    step_started_ = true;
-  }
+  /// Fixed particles rebuild only when asked (a checkpoint); moving ones when the skin is used up.
+  bool rebuildDue() const { return force_rebuild_ || motion_.rebuildDue(skin_, max_speed_); }
 
   void rebuild() {
     ++counts_.rebuilds;
@@ -216,7 +200,7 @@ private:
     if (force_rebuild_) max_speed_ = maxSpeed(comm_, P_.n_owned, P_.u);  // equals what the last step computed, if any
     force_rebuild_ = false;
     // room for the half step to the midpoint, whatever the configured skin
-    skin_ = mode_.moving() ? std::max(s_.skin, 1.1 * (s_.dt * max_speed_ + shiftBound())) : s_.skin;
+    skin_ = motion_.skin(max_speed_);
     fail("neighbors", periodicRoomCheck(box_, disc_.kernel().radius() + skin_, s_.dt * max_speed_));
     if (failed()) return;
     disc_.setSkin(skin_);
@@ -228,14 +212,14 @@ private:
     w_.allocate(n, P_.capacity(), mode_);
     copyRowsTwice<Dim>(ExecSpace(), n, P_.x, w_.coords, w_.x_ref);
     NullSpaceTreatment ns;
-    if (s_.singular_poisson) {
+    if (s_.singularPoisson()) {
       ns.kind = s_.null_space;
       ns.shift = s_.null_space_shift;
       ns.pin_row = localIndexOf(ExecSpace(), n, P_.gid, GO(0));
     }
     sys_.setColumns(disc_.columns(), w_.coords, ns);
     check_neighbors_ = true;
-    max_displacement_ = 0.0;
+    motion_.rebuilt();
     geometry_current_ = false;
   }
 
@@ -307,7 +291,7 @@ private:
     poissonRhs(ExecSpace(), P_.n_owned, nf, -s_.density / s_.dt, constraintHalfDt(), ConstScalarView<MemSpace>(w_.div), ctensor(w_.grad_u), w_.b, w_.dp_cols);
     // a pinned row turns any inconsistency into a point source there: make b as consistent as
     // the volumes (nearly the left null vector) allow. The shift sends it into the constant.
-    if (s_.singular_poisson) removeWeightedMean(Kokkos::subview(w_.b, Kokkos::ALL(), 0), nf);
+    if (s_.singularPoisson()) removeWeightedMean(Kokkos::subview(w_.b, Kokkos::ALL(), 0), nf);
     sys_.fillPoisson(mode_.separatePoissonRows() ? w_.poisson_rows : rows_);
     const auto st = sys_.solvePoisson(w_.b, w_.dp_cols);
     last_poisson_iterations_ = st.iterations;
@@ -317,12 +301,12 @@ private:
   void correct() {
     const int nf = disc_.numFluid();
     // the constant part of dp (large under the shift treatment) is not pressure: drop it first
-    if (s_.singular_poisson) removeWeightedMean(Kokkos::subview(w_.dp_cols, Kokkos::ALL(), 0));
+    if (s_.singularPoisson()) removeWeightedMean(Kokkos::subview(w_.dp_cols, Kokkos::ALL(), 0));
     addPressureIncrement(ExecSpace(), P_.n_owned, w_.dp_cols, w_.dp, P_.p);
     disc_.halo().update(w_.dp);
     disc_.gradient(P_, w_.dp, w_.grad);
     correctVelocity(ExecSpace(), nf, s_.dt / s_.density, w_.ustar_cols, cpoints(w_.grad), P_.u);
-    if (s_.singular_poisson) removeWeightedMean(P_.p);  // report pressure with zero mean
+    if (s_.singularPoisson()) removeWeightedMean(P_.p);  // report pressure with zero mean
     disc_.halo().update(P_.u);
     if (s_.open_boundaries) {  // the outflow's Neumann values from u^{n+1}, and to its ghosts
       disc_.extrapolateOutflowVelocity(P_);
@@ -335,47 +319,6 @@ private:
     double dmax = constraintResidualMax(ExecSpace(), nf, constraintHalfDt(), ConstScalarView<MemSpace>(w_.div), ctensor(w_.grad_u));
     MPI_Allreduce(MPI_IN_PLACE, &dmax, 1, MPI_DOUBLE, MPI_MAX, comm_);
     divergence_ = max_speed_ > 0.0 ? dmax * disc_.kernel().h / max_speed_ : 0.0;
-  }
-
-  void advect() {
-    if (!mode_.moving()) return;
-    const int nf = disc_.numFluid();
-    advectTrapezoidal(ExecSpace(), nf, 0.5 * s_.dt, cpoints(w_.x_old), w_.un, cpoints(P_.u), P_.x);
-    if (mode_.ale())
-      applyShift(ExecSpace(), nf, cpoints(w_.shift), P_.x);  // x^n + dt (u^n + u^{n+1})/2 + du dt: the fields need no update
-    else if (s_.shifting > 0.0)
-      shift();
-    double m = maxSquaredDisplacement(ExecSpace(), nf, cpoints(P_.x), cpoints(w_.x_ref));
-    MPI_Allreduce(MPI_IN_PLACE, &m, 1, MPI_DOUBLE, MPI_MAX, comm_);
-    max_displacement_ = std::sqrt(m);
-  }
-
-  /// ALE: the shift of each particle for this step from the distribution at x^n (the pairs there).
-  void aleShift() { shiftDisplacement(mode_.walled()); }
-
-  /// w_.shift for the fluid rows from the pairs where the particles are now; along_walls: the
-  /// walls push and the fluid near them moves only along them (the walls stay).
-  void shiftDisplacement(bool along_walls) {
-    disc_.halo().update(P_.x, true);
-    disc_.select(P_);
-    const double amplitude = s_.shifting * s_.speed * s_.dt;
-    if (!along_walls) return shiftParticles(ExecSpace(), disc_.neighborhood(), amplitude, w_.shift);
-    Neighborhood<Dim, MemSpace> fluid = disc_.neighborhood();
-    fluid.n_rows = disc_.numFluid();
-    shiftParticlesAlongWalls(ExecSpace(), fluid, amplitude, Kokkos::View<const int*, MemSpace>(P_.kind), cpoints(P_.normal), w_.shift);
-  }
-
-  /// Shifting: particles pushed towards a uniform distribution, fields following to first
-  /// order (gradients before the move).
-  void shift() {
-    const int nf = disc_.numFluid();
-    shiftDisplacement(false);  // at the positions after the move, not at the midpoint
-    disc_.halo().update(P_.p);
-    disc_.gradient(P_, P_.p, w_.grad);
-    shiftScalar(ExecSpace(), nf, cpoints(w_.shift), cpoints(w_.grad), P_.p);
-    disc_.velocityGradient(P_, P_.u, w_.grad_u);  // u's ghosts are current since the projection
-    shiftVector(ExecSpace(), nf, cpoints(w_.shift), ctensor(w_.grad_u), P_.u);
-    applyShift(ExecSpace(), nf, cpoints(w_.shift), P_.x);
   }
 
   /// Walls: the velocity rows with the mirror folded in (and its known part), and the pressure
@@ -416,9 +359,10 @@ private:
   Partitioner<Dim> partitioner_;
   PhaseTimer& timer_;
   StepWork<Dim> w_;
+  ParticleMotion<Dim, Kernel> motion_;  ///< to the midpoint, advection, shifting (references P_, disc_, w_)
   MatrixPattern pattern_;
   ScalarView<MemSpace> rows_;  ///< the Laplacian's rows (velocity rows with walls): w_.rows, or the matrices' storage
-  double time_ = 0.0, max_displacement_ = 0.0, divergence_ = std::numeric_limits<double>::quiet_NaN(), max_speed_ = 0.0, skin_ = 0.0;
+  double time_ = 0.0, divergence_ = std::numeric_limits<double>::quiet_NaN(), max_speed_ = 0.0, skin_ = 0.0;
   int steps_ = 0, last_poisson_iterations_ = 0;
   bool force_rebuild_ = true, step_started_ = false, step_completed_ = false;
   bool check_neighbors_ = false;     ///< the first selection after a rebuild checks for clustering

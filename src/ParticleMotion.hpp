@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \brief How the particles move in a step (docs/METHOD.md §2, step 4): to the midpoint x^n +
+/// dt/2 u^n where the step's operators are built, then x^{n+1} = x^n + dt (u^n + u^{n+1}) / 2; with
+/// Xu shifting (Lagrangian: the fields follow to first order) or ALE's shift (from x^n, half of it by
+/// the midpoint, no field update); and how far they have gone since the last rebuild, which
+/// decides the next one. Fixed particles do none of it. The projection solver owns one and
+/// lends it its particles, discretization and work arrays.
+#include "Discretization.hpp"
+#include "ProjectionSettings.hpp"
+#include "StepMode.hpp"
+#include "StepWork.hpp"
+#include <kernels/Advection.hpp>
+#include <kernels/ParticleShift.hpp>
+#include <kernels/ShiftCorrection.hpp>
+#include <kernels/StepStart.hpp>
+#include <algorithm>
+#include <cmath>
+
+namespace Isph {
+
+template <int Dim, class Kernel> class ParticleMotion {
+public:
+  ParticleMotion(MPI_Comm comm, const ProjectionSettings& s, const StepMode& mode, Particles<Dim>& P, Discretization<Dim, Kernel>& disc, StepWork<Dim>& w)
+      : comm_(comm), s_(s), mode_(mode), P_(P), disc_(disc), w_(w) {}
+  ParticleMotion(const ParticleMotion&) = delete;  // holds references into its solver
+  ParticleMotion& operator=(const ParticleMotion&) = delete;
+
+  /// The list must hold every pair within the support at the step's midpoint positions: due when
+  /// the displacement since the rebuild plus the half step (and ALE's half shift) can exceed skin/2.
+  bool rebuildDue(double skin, double max_speed) const {
+    if (!mode_.moving()) return false;  // fixed particles: one list for the whole run
+    return s_.rebuild_every_step || 2.0 * (max_displacement_ + 0.5 * (s_.dt * max_speed + shiftBound())) >= skin;
+  }
+  /// The skin a rebuild takes: the configured one, with room for the half step to the midpoint.
+  double skin(double max_speed) const { return mode_.moving() ? std::max(s_.skin, 1.1 * (s_.dt * max_speed + shiftBound())) : s_.skin; }
+  /// A rebuild happened: displacements count from here (w.x_ref).
+  void rebuilt() { max_displacement_ = 0.0; }
+
+  /// The step's start (x^n, u^n, p^n kept for the move and a restore) and the move to the midpoint;
+  /// ALE first takes this step's shift from the distribution at x^n.
+  void toMidpoint() {
+    if (mode_.ale()) shiftDisplacement(mode_.walled());
+    const int moving = mode_.moving() ? disc_.numFluid() : 0;  // walls stay where they are
+    beginStep(ExecSpace(), P_.n_owned, moving, 0.5 * s_.dt, P_.x, cpoints(P_.u), ConstScalarView<MemSpace>(P_.p), w_.x_old, w_.un, w_.p_old);
+    if (mode_.ale()) applyShift(ExecSpace(), moving, cpoints(w_.shift), P_.x, 0.5);  // half of du dt by the midpoint
+  }
+
+  /// x^{n+1} = x^n + dt (u^n + u^{n+1}) / 2, then the shift; the largest displacement since the rebuild.
+  void advect() {
+    if (!mode_.moving()) return;
+    const int nf = disc_.numFluid();
+    advectTrapezoidal(ExecSpace(), nf, 0.5 * s_.dt, cpoints(w_.x_old), w_.un, cpoints(P_.u), P_.x);
+    if (mode_.ale())
+      applyShift(ExecSpace(), nf, cpoints(w_.shift), P_.x);  // x^n + dt (u^n + u^{n+1})/2 + du dt: the fields need no update
+    else if (s_.shifting > 0.0)
+      shift();
+    double m = maxSquaredDisplacement(ExecSpace(), nf, cpoints(P_.x), cpoints(w_.x_ref));
+    MPI_Allreduce(MPI_IN_PLACE, &m, 1, MPI_DOUBLE, MPI_MAX, comm_);
+    max_displacement_ = std::sqrt(m);
+  }
+
+private:
+  static ConstPointView<Dim, MemSpace> cpoints(const PointView<Dim, MemSpace>& v) { return v; }
+
+  /// How far ALE's shift may move a particle in a step (kernels/ParticleShift.hpp caps it at 0.1 of
+  /// the mean neighbour distance, below the support radius).
+  double shiftBound() const { return mode_.ale() ? 0.1 * disc_.kernel().radius() : 0.0; }
+
+  /// w.shift for the fluid rows from the pairs where the particles are now; along_walls: the
+  /// walls push and the fluid near them moves only along them (the walls stay).
+  void shiftDisplacement(bool along_walls) {
+    disc_.halo().update(P_.x, true);
+    disc_.select(P_);
+    const double amplitude = s_.shifting * s_.speed * s_.dt;
+    if (!along_walls) return shiftParticles(ExecSpace(), disc_.neighborhood(), amplitude, w_.shift);
+    Neighborhood<Dim, MemSpace> fluid = disc_.neighborhood();
+    fluid.n_rows = disc_.numFluid();
+    shiftParticlesAlongWalls(ExecSpace(), fluid, amplitude, Kokkos::View<const int*, MemSpace>(P_.kind), cpoints(P_.normal), w_.shift);
+  }
+
+  /// Shifting: particles pushed towards a uniform distribution, fields following to first
+  /// order (gradients before the move).
+  void shift() {
+    const int nf = disc_.numFluid();
+    shiftDisplacement(false);  // at the positions after the move, not at the midpoint
+    disc_.halo().update(P_.p);
+    disc_.gradient(P_, P_.p, w_.grad);
+    shiftScalar(ExecSpace(), nf, cpoints(w_.shift), cpoints(w_.grad), P_.p);
+    disc_.velocityGradient(P_, P_.u, w_.grad_u);  // u's ghosts are current since the projection
+    shiftVector(ExecSpace(), nf, cpoints(w_.shift), ConstTensorView<Dim, MemSpace>(w_.grad_u), P_.u);
+    applyShift(ExecSpace(), nf, cpoints(w_.shift), P_.x);
+  }
+
+  MPI_Comm comm_;
+  const ProjectionSettings& s_;
+  const StepMode& mode_;
+  Particles<Dim>& P_;
+  Discretization<Dim, Kernel>& disc_;
+  StepWork<Dim>& w_;
+  double max_displacement_ = 0.0;
+};
+
+}  // namespace Isph
