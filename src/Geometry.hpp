@@ -29,7 +29,6 @@ struct Solid {
   int across = 1;
   double span[2] = {0.0, 1.0};
 
-  bool open() const { return kind != 1; }
   /// The inflow velocity's factor at x (outside the span: the parabola continued, as a mirror would).
   template <int Dim> KOKKOS_INLINE_FUNCTION double profileFactor(const double (&x)[Dim]) const {
     if (profile == 0 || across < 0 || across >= Dim) return 1.0;

@@ -22,8 +22,9 @@ struct ProjectionSettings {
   double shifting = 0.0;             ///< Xu et al. coefficient C (0: no shifting)
   double speed = 1.0;                ///< velocity scale for the shifting amplitude U dt
   double neighbor_factor = 4.0;      ///< stop when a particle has this many times the expected neighbours
-  bool singular_poisson = true;      ///< constants in the pressure's null space (periodic, or Neumann walls)
   bool open_boundaries = false;      ///< inflow and outflow particles (fixed particles; the outflow makes the Poisson system regular)
+  /// Constants are in the pressure's null space (periodic, or Neumann walls) unless an outflow fixes the pressure.
+  bool singularPoisson() const { return !open_boundaries; }
   NullSpaceTreatment::Kind null_space = NullSpaceTreatment::Kind::Pin;
   double null_space_shift = 1e-8;          ///< relative diagonal shift (Kind::Shift)
   double body_force[3] = {0.0, 0.0, 0.0};  ///< g, acceleration on the fluid
