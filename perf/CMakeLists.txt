@@ -1,18 +1,16 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Benchmarks print figures; each also runs at tiny size in ctest (label perf) so it cannot rot.
-add_executable(kernels_throughput kernels_throughput.cpp)
-target_link_libraries(kernels_throughput PRIVATE isph_kernels)
-if(ISPH_ENABLE_TESTS)
-  add_test(NAME perf.kernels_throughput_tiny COMMAND kernels_throughput --tiny)
-  set_tests_properties(perf.kernels_throughput_tiny PROPERTIES LABELS perf ENVIRONMENT "${ISPH_TEST_ENV}")
-endif()
-
-add_executable(mls_cost mls_cost.cpp)
-target_link_libraries(mls_cost PRIVATE isph_kernels)
-if(ISPH_ENABLE_TESTS)
-  add_test(NAME perf.mls_cost_tiny COMMAND mls_cost --tiny)
-  set_tests_properties(perf.mls_cost_tiny PROPERTIES LABELS perf ENVIRONMENT "${ISPH_TEST_ENV}")
-endif()
+# a benchmark on the kernels alone, with its tiny-size ctest
+function(isph_kernel_benchmark name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE isph_kernels)
+  if(ISPH_ENABLE_TESTS)
+    add_test(NAME perf.${name}_tiny COMMAND ${name} --tiny)
+    set_tests_properties(perf.${name}_tiny PROPERTIES LABELS perf ENVIRONMENT "${ISPH_TEST_ENV}")
+  endif()
+endfunction()
+isph_kernel_benchmark(kernels_throughput)
+isph_kernel_benchmark(mls_cost)
 
 # Kokkos Tools library: kernel times and allocations by label (KOKKOS_PROFILE_LIBRARY=...)
 add_library(isph_kokkos_profile MODULE kokkos_profile.cpp)

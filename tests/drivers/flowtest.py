@@ -32,6 +32,26 @@ def run(isph, deck, sets, np=None, timeout=900):
         return p.returncode, report, p.stderr
 
 
+def sweep(isph, deck, resolutions, sets, label, operators=None):
+    """Runs the deck at each resolution (with `sets`), checks that each run ends valid (and with
+    `operators`, if given), prints its error, steps, time and Poisson iterations; returns
+    {resolution: report} of the runs that reported."""
+    reports = {}
+    for r in resolutions:
+        code, rep, err = run(isph, deck, sets + [f"resolution={r}"])
+        ok = code == 0 and rep is not None and rep["valid"] and (operators is None or rep["operators"] == operators)
+        check(ok, f"{label} resolution {r} runs and is valid {err[-300:] if code else ''}")
+        if rep:
+            reports[r] = rep
+            print(f"  {label} resolution {r}: velocity_rms_relative {rep['error']['velocity_rms_relative']:.4e}, {rep['steps']} steps, "
+                  f"{rep['time']['total_s']:.2f} s, poisson iterations mean {rep['solver']['poisson']['iterations']['mean']:.1f}")
+    return reports
+
+
+def velocity_errors(reports):
+    return {r: rep["error"]["velocity_rms_relative"] for r, rep in reports.items()}
+
+
 def check(ok, what):
     print(("PASS " if ok else "FAIL ") + what, flush=True)
     if not ok:

@@ -11,25 +11,19 @@ usage: test_open.py ISPH DECK
   - a plug inflow runs (no reference: it develops over an entrance length)
 """
 import sys
-from flowtest import check, finish, order, run
+from flowtest import check, finish, order, run, sweep
 
 isph, deck = sys.argv[1], sys.argv[2]
 quiet = ["progress.every=0", "time.end=30"]
 drop = 12.0 * 2.0  # 12 rho nu U L / H^2 with the deck's rho = nu = U = H = 1, L = 2
 
-errs = {}
-for res in (10, 20, 40):
-    code, r, err = run(isph, deck, quiet + [f"resolution={res}"])
-    check(code == 0 and r is not None, f"open channel at {res} runs (exit {code}) {err[-300:] if code else ''}")
-    if r is None:
-        continue
-    e = r["error"]
-    errs[res] = e
-    its = r["solver"]["poisson"]["iterations"]["mean"]
-    print(f"  {res} across: velocity {e['velocity_rms_relative']:.3e}, pressure rms {e['pressure_rms']:.3e}, "
-          f"Poisson {its:.1f} its, {r['time']['total_s']:.1f} s")
-    if res == 20:
-        check(r["solver"]["poisson"].get("null_space", "none") == "none", f"the Poisson system is regular: null_space {r['solver']['poisson'].get('null_space', 'none')!r}")
+reports = sweep(isph, deck, (10, 20, 40), quiet, "developed inflow,")
+errs = {res: r["error"] for res, r in reports.items()}
+for res, e in errs.items():
+    print(f"  {res} across: pressure rms {e['pressure_rms']:.3e}")
+if 20 in reports:
+    ns = reports[20]["solver"]["poisson"]["null_space"]
+    check(ns == "none", f"the Poisson system is regular: null_space {ns!r}")
 if len(errs) == 3:
     v = {k: e["velocity_rms_relative"] for k, e in errs.items()}
     p1, p2 = order(v[10], v[20], 10, 20), order(v[20], v[40], 20, 40)

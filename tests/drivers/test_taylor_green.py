@@ -11,19 +11,12 @@
                64 per side, shifting 0.05): error at cfl 1 within 2x and at cfl 2 within 4x of
                cfl 0.25's, below the Lagrangian particles' at cfl 1; np = 2 and 4 equal np = 1"""
 import sys
-from flowtest import check, finish, order, run
+from flowtest import check, finish, order, run, sweep, velocity_errors
 
 isph, deck, mode = sys.argv[1], sys.argv[2], sys.argv[3]
 
 if mode == "convergence":
-    errors = {}
-    for r in (32, 64, 128):
-        code, rep, err = run(isph, deck, [f"resolution={r}", "progress.every=0"])  # the deck: cfl 0.25, t = 0.5
-        check(code == 0 and rep and rep["valid"], f"resolution {r} runs and is valid {err[-300:] if code else ''}")
-        if rep:
-            errors[r] = rep["error"]["velocity_rms_relative"]
-            print(f"  resolution {r}: velocity_rms_relative {errors[r]:.4e}, {rep['steps']} steps, {rep['time']['total_s']:.2f} s, "
-                  f"poisson iterations mean {rep['solver']['poisson']['iterations']['mean']:.1f}")
+    errors = velocity_errors(sweep(isph, deck, (32, 64, 128), ["progress.every=0"], "sph"))  # the deck: cfl 0.25, t = 0.5
     if len(errors) == 3:
         o1, o2, o = order(errors[32], errors[64], 32, 64), order(errors[64], errors[128], 64, 128), order(errors[32], errors[128], 32, 128)
         check(o >= 1.8, f"velocity error order {o:.2f} >= 1.8 over 32 -> 128 (pairwise {o1:.2f}, {o2:.2f})")
@@ -61,14 +54,7 @@ elif mode == "mls":
     # MLS operators of order 4: spatial order >= 3.5 at a time step small enough for the time
     # error not to show (dt = 0.002 at every resolution: 0.004 already brings 32 -> 48 down to 3.4)
     mls4 = ["discretization.operators=mls", "discretization.order=4", "time.dt=0.002", "progress.every=0"]
-    errors = {}
-    for r in (24, 32, 48):
-        code, rep, err = run(isph, deck, mls4 + [f"resolution={r}"])
-        check(code == 0 and rep and rep["valid"] and rep["operators"] == "mls4", f"mls4 resolution {r} runs and is valid {err[-300:] if code else ''}")
-        if rep:
-            errors[r] = rep["error"]["velocity_rms_relative"]
-            print(f"  mls4 resolution {r}: velocity_rms_relative {errors[r]:.4e}, {rep['steps']} steps, {rep['time']['total_s']:.2f} s, "
-                  f"poisson iterations mean {rep['solver']['poisson']['iterations']['mean']:.1f}")
+    errors = velocity_errors(sweep(isph, deck, (24, 32, 48), mls4, "mls4", operators="mls4"))
     if len(errors) == 3:
         o = order(errors[24], errors[48], 24, 48)
         check(o >= 3.5, f"mls4 velocity error order {o:.2f} >= 3.5 over 24 -> 48 (pairwise {order(errors[24], errors[32], 24, 32):.2f}, "
@@ -87,13 +73,7 @@ elif mode == "mls":
         check(abs(reports[2] - reports[1]) <= 1e-6 * reports[1], f"mls4 np=2 error {reports[2]:.10e} equals np=1 {reports[1]:.10e} to 1e-6")
 elif mode == "ale":
     # strong shifting (0.3): ALE particles keep the order, their fields moved by the velocity rows' relative advection
-    errors = {}
-    for r in (32, 64, 128):
-        code, rep, err = run(isph, deck, [f"resolution={r}", "particles.move=ale", "shifting.coefficient=0.3", "progress.every=0"])
-        check(code == 0 and rep and rep["valid"], f"ale resolution {r} runs and is valid {err[-300:] if code else ''}")
-        if rep:
-            errors[r] = rep["error"]["velocity_rms_relative"]
-            print(f"  ale, shifting 0.3, resolution {r}: velocity_rms_relative {errors[r]:.4e}")
+    errors = velocity_errors(sweep(isph, deck, (32, 64, 128), ["particles.move=ale", "shifting.coefficient=0.3", "progress.every=0"], "ale, shifting 0.3,"))
     if len(errors) == 3:
         o = order(errors[32], errors[128], 32, 128)
         check(o >= 1.8, f"ale velocity error order {o:.2f} >= 1.8 over 32 -> 128 with shifting 0.3")
