@@ -189,7 +189,23 @@ public:
   }
   /// Open boundaries: the outflow particles' velocities, the mean of their fluid neighbours' (Neumann).
   void extrapolateOutflowVelocity(Particles<Dim>& P) const {
-    extrapolateOutflow(ExecSpace(), nb_, n_fluid_, w_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.volume), P.u);
+    const double band = 0.25 * w_.radius();
+    for (int b = 0; b < 5; ++b) {
+      halo_.update(P.u);
+      extrapolateOutflow(ExecSpace(), nb_, n_fluid_, w_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.depth),
+                         ConstPointView<Dim, MemSpace>(P.normal), b * band, (b + 1) * band, P.u);
+    }
+  }
+  /// Open boundaries: the inflow particles' pressure, the linear fit of the fluid's (kernels/OpenBoundaries.hpp);
+  /// in bands of a quarter support, shallowest first, each fitted to the fluid and the bands before
+  /// it (their ghosts updated in between). The layer is one support thick (drivers/pieces/WalledBox.hpp).
+  void extrapolateInflowPressure(Particles<Dim>& P) const {
+    const double band = 0.25 * w_.radius();
+    for (int b = 0; b < 5; ++b) {
+      halo_.update(P.p);
+      Isph::extrapolateInflowPressure(ExecSpace(), nb_, n_fluid_, w_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.depth), b * band,
+                                      (b + 1) * band, P.p);
+    }
   }
   /// Open boundaries: the outflow particles' pressure rows (Dirichlet at the plane, kernels/OpenBoundaries.hpp).
   void outflowPressureRows(const Particles<Dim>& P, const ScalarView<MemSpace>& rows) const {

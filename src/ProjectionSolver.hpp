@@ -308,9 +308,10 @@ private:
     correctVelocity(ExecSpace(), nf, s_.dt / s_.density, w_.ustar_cols, cpoints(w_.grad), P_.u);
     if (s_.singularPoisson()) removeWeightedMean(P_.p);  // report pressure with zero mean
     disc_.halo().update(P_.u);
-    if (s_.open_boundaries) {  // the outflow's Neumann values from u^{n+1}, and to its ghosts
+    if (s_.open_boundaries) {  // the open boundaries' values from the fluid's at t^{n+1}, and to their ghosts
       disc_.extrapolateOutflowVelocity(P_);
       disc_.halo().update(P_.u);
+      disc_.extrapolateInflowPressure(P_);  // the next step's halo update of p takes them to the ghosts
     }
     max_speed_ = maxSpeed(comm_, P_.n_owned, P_.u);
     if (!std::exchange(measure_divergence_, false)) return;

@@ -3,9 +3,10 @@
 velocity and an outflow held at p = 0 (drivers/flows/OpenChannel.cpp), against steady Poiseuille.
 
 usage: test_open.py ISPH DECK
-  - the developed inflow at 10, 20 and 40 across, run to t = 30 (steady to the error's precision):
-    spatial order >= 1.5 between each pair, error < 0.2% at 40 across, pressure (mean removed)
-    within 3% of the drop 12 rho nu U L / H^2 at 40 across
+  - the developed inflow at 10, 20 and 40 across, run to t = 8 (steady to the error's precision:
+    20 across moves 3% from t = 8 to 30): spatial order >= 1.8 between each pair, error < 0.1% at
+    40 across, pressure (mean removed) within 0.5% of the drop 12 rho nu U L / H^2 at 40 across
+    and falling from 20 to 40
   - the Poisson system is regular: no null-space treatment is reported and no row pinned
   - 2 ranks give the one-rank error (1e-7 relative)
   - a plug inflow runs (no reference: it develops over an entrance length)
@@ -14,7 +15,7 @@ import sys
 from flowtest import check, finish, order, run, sweep
 
 isph, deck = sys.argv[1], sys.argv[2]
-quiet = ["progress.every=0", "time.end=30"]
+quiet = ["progress.every=0", "time.end=8"]
 drop = 12.0 * 2.0  # 12 rho nu U L / H^2 with the deck's rho = nu = U = H = 1, L = 2
 
 reports = sweep(isph, deck, (10, 20, 40), quiet, "developed inflow,")
@@ -27,9 +28,10 @@ if 20 in reports:
 if len(errs) == 3:
     v = {k: e["velocity_rms_relative"] for k, e in errs.items()}
     p1, p2 = order(v[10], v[20], 10, 20), order(v[20], v[40], 20, 40)
-    check(p1 >= 1.5 and p2 >= 1.5, f"spatial order {p1:.2f} (10 -> 20), {p2:.2f} (20 -> 40) >= 1.5")
-    check(v[40] < 2e-3, f"velocity error {v[40]:.3e} < 0.2% at 40 across")
-    check(errs[40]["pressure_rms"] < 0.03 * drop, f"pressure error {errs[40]['pressure_rms']:.3e} < 3% of the drop {drop:g} at 40 across")
+    check(p1 >= 1.8 and p2 >= 1.8, f"spatial order {p1:.2f} (10 -> 20), {p2:.2f} (20 -> 40) >= 1.8")
+    check(v[40] < 1e-3, f"velocity error {v[40]:.3e} < 0.1% at 40 across")
+    pr = {k: e["pressure_rms"] for k, e in errs.items()}
+    check(pr[40] < 0.005 * drop and pr[40] < pr[20], f"pressure error {pr[40]:.3e} < 0.5% of the drop {drop:g} at 40 across, below 20 across's {pr[20]:.3e}")
 
 ranks = {}
 for np in (None, 2):
