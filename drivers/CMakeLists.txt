@@ -12,6 +12,7 @@ add_executable(isph
   flows/PeriodicFlows.cpp
   flows/Channels.cpp
   flows/OpenChannel.cpp
+  flows/BeadPack.cpp
   flows/Cavity.cpp
   flows/CylinderArray.cpp)
 target_include_directories(isph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

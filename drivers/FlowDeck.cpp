@@ -265,7 +265,6 @@ FlowSettings readFlowSettings(const Teuchos::ParameterList& d) {
   require(s.checkpoint_every >= 0, "checkpoint.every must be >= 0");
   require(s.energy_growth > 1.0, "checks.energy_growth must be > 1");
   require(s.neighbor_factor > 1.0, "checks.neighbor_factor must be > 1");
-  require(s.resolution >= 8, "resolution must be at least 8 particles per side, got " + std::to_string(s.resolution));
   require(s.rebuild_every_step || s.skin > 0.0, "neighbors.rebuild: skin needs neighbors.skin > 0");
   require(s.viscosity > 0.0, "fluid.viscosity must be > 0");
   require(s.density > 0.0, "fluid.density must be > 0");

@@ -14,6 +14,9 @@ template <int Dim> struct FlowSceneSpec {
       : name(std::move(name_)), description(std::move(description_)), boundaries(boundaries_) {}
   std::string name, description;
   Boundaries boundaries;
+  /// The smallest `resolution` the scene accepts, and what it counts.
+  int min_resolution = 8;
+  std::string resolution_unit = "particles per side";
   /// Declares the scene's keys after `scene` (flowParameters() with its defaults, then its own).
   std::function<void(Teuchos::ParameterList&)> keys;
   /// Builds the case from the common settings (which a scene may complete, e.g. a viscosity
@@ -37,6 +40,8 @@ public:
   }
   int run(MPI_Comm comm, const Teuchos::ParameterList& deck, const RunOptions& options) override {
     FlowSettings s = readFlowSettings(deck);
+    require(s.resolution >= spec_.min_resolution,
+            "resolution must be at least " + std::to_string(spec_.min_resolution) + " " + spec_.resolution_unit + ", got " + std::to_string(s.resolution));
     const StepMode mode{spec_.boundaries, s.motion, s.theta == 0.0 ? ViscousTerm::Explicit : ViscousTerm::Implicit};
     const std::string why = unsupported(mode);
     require(why.empty(), why);

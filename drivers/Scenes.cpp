@@ -14,6 +14,7 @@ std::unique_ptr<Scene> makeCavityScene();
 std::unique_ptr<Scene> makeCylinderArrayScene();
 std::unique_ptr<Scene> makeDuctScene();
 std::unique_ptr<Scene> makeOpenChannelScene();
+std::unique_ptr<Scene> makeBeadPackScene();
 
 const std::map<std::string, SceneFactory>& sceneRegistry() {
   static const std::map<std::string, SceneFactory> registry{
@@ -28,6 +29,7 @@ const std::map<std::string, SceneFactory>& sceneRegistry() {
       {"cylinder_array_2d", makeCylinderArrayScene},
       {"duct_3d", makeDuctScene},
       {"open_channel_2d", makeOpenChannelScene},
+      {"bead_pack_3d", makeBeadPackScene},
   };
   return registry;
 }

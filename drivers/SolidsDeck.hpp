@@ -6,6 +6,7 @@
 #include <src/Deck.hpp>
 #include <src/Geometry.hpp>
 #include <Teuchos_Array.hpp>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -50,6 +51,28 @@ inline void checkKeys(const Teuchos::ParameterList& l, const std::string& where,
 }
 
 }  // namespace Detail
+
+/// The rows of the text file `path`, each `columns` (<= 4) finite numbers (blank lines and lines
+/// starting with # skipped); a DeckError naming `key` if it cannot be read or a row is not that.
+inline std::vector<std::array<double, 4>> readNumberRows(const std::string& path, const std::string& key, int columns) {
+  std::ifstream in(path);
+  if (!in) throw DeckError("key '" + key + "': cannot read '" + path + "'");
+  std::vector<std::array<double, 4>> rows;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::istringstream row(line);
+    std::array<double, 4> v{};
+    for (int k = 0; k < columns; ++k)
+      if (!(row >> v[k]) || !std::isfinite(v[k]))
+        throw DeckError("key '" + key + "': line " + std::to_string(lineno) + " of '" + path + "' is not " + std::to_string(columns) + " numbers");
+    rows.push_back(v);
+  }
+  return rows;
+}
 
 /// The solids of `list` (each entry one solid, or a file of spheres), in a Dim-dimensional scene.
 inline std::vector<Solid> parseSolids(const Teuchos::ParameterList& list, int dim, const std::string& prefix = "solids") {
@@ -111,19 +134,9 @@ inline std::vector<Solid> parseSolids(const Teuchos::ParameterList& list, int di
       checkKeys(l, where, {"type", "path", "velocity", "slip"});
       if (!l.isType<std::string>("path")) throw DeckError("key '" + where + ".path' is missing: a text file with one sphere per line (x y [z] radius)");
       const std::string path = l.get<std::string>("path");
-      std::ifstream in(path);
-      if (!in) throw DeckError("key '" + where + ".path': cannot read '" + path + "'");
-      std::string line;
-      int lineno = 0, count = 0;
-      while (std::getline(in, line)) {
-        ++lineno;
-        if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t\r")] == '#') continue;
-        std::istringstream row(line);
-        double v[4];
-        for (int k = 0; k <= dim; ++k)
-          if (!(row >> v[k]) || !std::isfinite(v[k]))
-            throw DeckError("key '" + where + ".path': line " + std::to_string(lineno) + " of '" + path + "' is not " + std::to_string(dim + 1) + " numbers");
-        if (!(v[dim] > 0.0)) throw DeckError("key '" + where + ".path': line " + std::to_string(lineno) + " of '" + path + "' has a radius <= 0");
+      int count = 0;
+      for (const auto& v : readNumberRows(path, where + ".path", dim + 1)) {
+        if (!(v[dim] > 0.0)) throw DeckError("key '" + where + ".path': sphere " + std::to_string(count + 1) + " of '" + path + "' has a radius <= 0");
         Solid b = s;
         b.type = dim == 3 ? Solid::Sphere : Solid::Cylinder;
         for (int d = 0; d < dim; ++d) b.a[d] = v[d];

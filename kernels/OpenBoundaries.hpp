@@ -27,6 +27,13 @@
 
 namespace Isph {
 
+/// The extrapolations go layer by layer: bands of a quarter support in depth, shallowest first,
+/// enough of them to cover the layer of one support.
+constexpr int open_bands = 5;
+template <class Kernel> double openBand(const Kernel& w) {
+  return 0.25 * w.radius();
+}
+
 template <class ExecSpace, int Dim, class Kernel>
 void extrapolateOutflow(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, int n_fluid, const Kernel& w,
                         const Kokkos::View<const int*, typename ExecSpace::memory_space>& kind, const ConstScalarView<typename ExecSpace::memory_space>& depth,

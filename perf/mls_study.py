@@ -11,8 +11,8 @@ each resolution, its observed orders and the time it needs to reach the errors t
   perf/mls_study.py [--isph build/drivers/isph] [--out perf/results] [--resolutions 24,32,48,64,96]
                     [--operators sph_corrected,mls2,mls3,mls4] [--dt 0.002] [--set key=value ...]
 """
-import argparse, csv, math, os, subprocess, sys, tempfile
-import yaml
+import argparse, csv, math, os, sys
+from runs import run_deck
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -34,15 +34,10 @@ def keys(op):
 rows = []
 for op in args.operators.split(","):
     for r in [int(x) for x in args.resolutions.split(",")]:
-        with tempfile.TemporaryDirectory() as out:
-            cmd = [args.isph, deck, "--output", out, "--set", f"resolution={r}", "--set", f"time.dt={args.dt}", "--set", "progress.every=0"]
-            for k in keys(op) + args.set:
-                cmd += ["--set", k]
-            p = subprocess.run(cmd, capture_output=True, text=True, env=env)
-            path = os.path.join(out, "report.yaml")
-            rep = yaml.safe_load(open(path))["isph"] if os.path.exists(path) else None
-        if p.returncode != 0 or not rep:
-            print(f"{op} {r}: failed (exit {p.returncode}) {p.stderr.strip()[-300:]}", file=sys.stderr)
+        sets = [f"resolution={r}", f"time.dt={args.dt}", "progress.every=0"] + keys(op) + args.set
+        code, rep, stderr = run_deck(args.isph, deck, sets, env)
+        if code != 0 or not rep:
+            print(f"{op} {r}: failed (exit {code}) {stderr.strip()[-300:]}", file=sys.stderr)
             continue
         row = dict(operators=op, resolution=r, particles=rep["particles"], steps=rep["steps"], error=rep["error"]["velocity_rms_relative"],
                    wall_s=rep["time"]["total_s"], loop_s=rep["time"]["step_loop_s"], poisson_iterations=rep["solver"]["poisson"]["iterations"]["mean"],

@@ -16,6 +16,7 @@ add_library(isph_core
   ExchangePlan.cpp
   Checkpoint.cpp
   Hdf5Rows.cpp
+  VoxelImage.cpp
   LinearSystems.cpp
   SystemSettings.cpp
   ParticleOutput.cpp

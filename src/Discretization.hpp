@@ -189,8 +189,8 @@ public:
   }
   /// Open boundaries: the outflow particles' velocities, the mean of their fluid neighbours' (Neumann).
   void extrapolateOutflowVelocity(Particles<Dim>& P) const {
-    const double band = 0.25 * w_.radius();
-    for (int b = 0; b < 5; ++b) {
+    const double band = openBand(w_);
+    for (int b = 0; b < open_bands; ++b) {
       halo_.update(P.u);
       extrapolateOutflow(ExecSpace(), nb_, n_fluid_, w_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.depth),
                          ConstPointView<Dim, MemSpace>(P.normal), b * band, (b + 1) * band, P.u);
@@ -200,8 +200,8 @@ public:
   /// in bands of a quarter support, shallowest first, each fitted to the fluid and the bands before
   /// it (their ghosts updated in between). The layer is one support thick (drivers/pieces/WalledBox.hpp).
   void extrapolateInflowPressure(Particles<Dim>& P) const {
-    const double band = 0.25 * w_.radius();
-    for (int b = 0; b < 5; ++b) {
+    const double band = openBand(w_);
+    for (int b = 0; b < open_bands; ++b) {
       halo_.update(P.p);
       Isph::extrapolateInflowPressure(ExecSpace(), nb_, n_fluid_, w_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.depth), b * band,
                                       (b + 1) * band, P.p);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-/// \brief Solids as data: planes (half-spaces), boxes, circles/cylinders and spheres, each with a
+/// \brief Solids as data: planes (half-spaces), boxes, circles/cylinders, spheres and tubes (the
+/// outside of a circle or 3D cylinder: fluid within, e.g. a packed column's wall), each with a
 /// wall velocity and a slip (Robin) coefficient. The geometry answers one question per point:
 /// the signed distance to the nearest solid surface (> 0 in the fluid), that solid, and the
 /// surface normal (out of the solid). A voxel image would answer it from a distance transform.
@@ -13,10 +14,10 @@
 namespace Isph {
 
 struct Solid {
-  enum Type : int { Plane = 0, BoxSolid = 1, Cylinder = 2, Sphere = 3 };
+  enum Type : int { Plane = 0, BoxSolid = 1, Cylinder = 2, Sphere = 3, Tube = 4, Voxels = 5 };
   int type = Plane;
-  double a[3] = {0, 0, 0};  ///< Plane: a point on it; BoxSolid: lower corner; Cylinder, Sphere: centre
-  double b[3] = {0, 0, 0};  ///< Plane: unit normal into the fluid; BoxSolid: upper corner; Cylinder (3D): unit axis
+  double a[3] = {0, 0, 0};  ///< Plane: a point on it; BoxSolid: lower corner; Cylinder, Sphere, Tube: centre (a point on the axis)
+  double b[3] = {0, 0, 0};  ///< Plane: unit normal into the fluid; BoxSolid: upper corner; Cylinder, Tube (3D): unit axis
   double radius = 0.0;
   double velocity[3] = {0, 0, 0};  ///< wall velocity (tangential motion of a fixed surface); inflow: the mean velocity
   double slip = -1.0;              ///< Robin coefficient beta (1/length); < 0: no-slip
@@ -37,6 +38,15 @@ struct Solid {
   }
 };
 
+/// A voxel image's signed distance at its voxel centres (src/VoxelImage.hpp), x fastest, for the
+/// one Solid::Voxels entry of a 3D geometry (its kind, velocity and slip).
+struct VoxelField {
+  Kokkos::View<const float*, MemSpace> phi;
+  int n[3] = {0, 0, 0};
+  double h = 1.0;
+  double origin[3] = {0, 0, 0};  ///< centre of voxel (0, 0, 0)
+};
+
 template <int Dim> struct SurfacePoint {
   double distance;  ///< signed: > 0 outside every solid
   int solid;        ///< the nearest solid (-1: none)
@@ -50,7 +60,9 @@ template <int Dim> struct SurfacePoint {
 /// is then "fluid" with an upper bound of its distance, which is all the lattice needs.
 template <int Dim> class Geometry {
 public:
-  Geometry(const std::vector<Solid>& solids, const Box<Dim>& box, double reach = 0.0) : box_(box), solids_("Isph::Geometry::solids", solids.size()) {
+  /// `voxels`: the field of the solids' Solid::Voxels entry, if any (3D).
+  Geometry(const std::vector<Solid>& solids, const Box<Dim>& box, double reach = 0.0, const VoxelField& voxels = {})
+      : box_(box), solids_("Isph::Geometry::solids", solids.size()), voxels_(voxels) {
     auto host = Kokkos::create_mirror_view(solids_);
     for (std::size_t k = 0; k < solids.size(); ++k) host(k) = solids[k];
     Kokkos::deep_copy(solids_, host);
@@ -157,8 +169,52 @@ private:
     return cell;
   }
 
+  /// The voxel field's trilinear interpolant at x (clamped to the image), in voxel-centre units.
+  KOKKOS_INLINE_FUNCTION double voxelPhi(const double (&x)[Dim]) const {
+    int i0[3];
+    double t[3];
+    for (int c = 0; c < 3; ++c) {
+      const double g = c < Dim ? (x[c] - voxels_.origin[c]) / voxels_.h : 0.0;
+      const double top = voxels_.n[c] - 1;
+      const double gc = g < 0.0 ? 0.0 : (g > top ? top : g);
+      i0[c] = static_cast<int>(Kokkos::Experimental::floor(gc));
+      if (i0[c] >= voxels_.n[c] - 1) i0[c] = voxels_.n[c] > 1 ? voxels_.n[c] - 2 : 0;
+      t[c] = voxels_.n[c] > 1 ? gc - i0[c] : 0.0;
+    }
+    double v = 0.0;
+    for (int corner = 0; corner < 8; ++corner) {
+      long long idx = 0, stride = 1;
+      double wgt = 1.0;
+      for (int c = 0; c < 3; ++c) {
+        const int up = (corner >> c) & 1;
+        const int i = voxels_.n[c] > 1 ? i0[c] + up : 0;
+        wgt *= up ? t[c] : 1.0 - t[c];
+        idx += i * stride;
+        stride *= voxels_.n[c];
+      }
+      if (wgt != 0.0) v += wgt * voxels_.phi(idx);
+    }
+    return v;
+  }
+
   /// Signed distance to one solid (> 0 outside) and the unit normal out of it.
   KOKKOS_INLINE_FUNCTION double distance(const Solid& s, const double (&x)[Dim], double (&n)[Dim]) const {
+    if (s.type == Solid::Voxels) {  // the image's distance; the normal its gradient (central differences, half a voxel)
+      const double step = 0.5 * voxels_.h;
+      double len = 0.0;
+      for (int c = 0; c < Dim; ++c) {
+        double a[Dim], b[Dim];
+        for (int e = 0; e < Dim; ++e) a[e] = b[e] = x[e];
+        a[c] += step;
+        b[c] -= step;
+        const double pa = voxelPhi(a), pb = voxelPhi(b);
+        n[c] = pa - pb;
+        len += n[c] * n[c];
+      }
+      len = Math::sqrt(len);
+      for (int c = 0; c < Dim; ++c) n[c] = len > 0.0 ? n[c] / len : (c == 0 ? 1.0 : 0.0);
+      return voxelPhi(x);
+    }
     double r[Dim];
     for (int c = 0; c < Dim; ++c) r[c] = x[c] - s.a[c];
     if (s.type == Solid::Plane) {
@@ -196,7 +252,7 @@ private:
         const double L = box_.length(c);
         r[c] -= L * Kokkos::Experimental::floor(r[c] / L + 0.5);
       }
-    if (s.type == Solid::Cylinder && Dim == 3) {  // remove the axial part
+    if ((s.type == Solid::Cylinder || s.type == Solid::Tube) && Dim == 3) {  // remove the axial part
       double ra = 0.0;
       for (int c = 0; c < Dim; ++c) ra += r[c] * s.b[c];
       for (int c = 0; c < Dim; ++c) r[c] -= ra * s.b[c];
@@ -205,6 +261,10 @@ private:
     for (int c = 0; c < Dim; ++c) rn += r[c] * r[c];
     rn = Math::sqrt(rn);
     for (int c = 0; c < Dim; ++c) n[c] = rn > 0.0 ? r[c] / rn : (c == 0 ? 1.0 : 0.0);
+    if (s.type == Solid::Tube) {  // the fluid inside: the normal points to the axis
+      for (int c = 0; c < Dim; ++c) n[c] = -n[c];
+      return s.radius - rn;
+    }
     return rn - s.radius;
   }
 
@@ -214,6 +274,7 @@ private:
   bool binned_ = false;
   int cells_[Dim] = {};
   Kokkos::View<const int*, MemSpace> always_, bin_offsets_, bin_members_;
+  VoxelField voxels_;
 };
 
 }  // namespace Isph

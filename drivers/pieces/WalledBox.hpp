@@ -45,6 +45,11 @@ public:
     }
   }
   void add(const Solid& solid) { solids_.push_back(solid); }
+  /// A voxel image as a solid (its Solid::Voxels entry, added here) with its distance field.
+  void addVoxels(const Solid& solid, const VoxelField& field) {
+    solids_.push_back(solid);
+    voxels_ = field;
+  }
   /// Adds the deck's extra solids (obstacles) and returns the scene's reference, or none if
   /// there were any (the scene's reference does not apply to them).
   std::unique_ptr<CaseReference<Dim>> addDeckSolids(const Teuchos::ParameterList& deck, std::unique_ptr<CaseReference<Dim>> reference) {
@@ -63,7 +68,7 @@ public:
     return n;
   }
   Particles<Dim> particles(MPI_Comm comm) override {
-    const Geometry<Dim> geometry(solids_, box_, thickness_);
+    const Geometry<Dim> geometry(solids_, box_, thickness_, voxels_);
     Particles<Dim> P = makeWalledParticles<Dim>(comm, box_, fluid_box_, sites_, dx_, thickness_, geometry, counts_);
     require(counts_.fluid > 0, "the solids leave no fluid particle in the domain");
     return P;
@@ -84,6 +89,7 @@ private:
   Kokkos::Array<int, Dim> sites_;
   double dx_, length_, thickness_ = 0.0;
   std::vector<Solid> solids_;
+  VoxelField voxels_;
   WalledCounts counts_;
 };
 

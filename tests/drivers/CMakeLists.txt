@@ -55,3 +55,9 @@ set_tests_properties(driver.walls_stiff PROPERTIES LABELS "driver;walls;robustne
 add_test(NAME driver.open_channel
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_open.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes/open_channel_2d.yaml)
 set_tests_properties(driver.open_channel PROPERTIES LABELS "driver;walls;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900)
+# the bead pack's centres are GPL data outside the repository: the test skips without them
+set(ISPH_BEADPACK_FILE "${PROJECT_SOURCE_DIR}/../shared/data/beadpack/bead-centroids-3d.dat" CACHE FILEPATH "bead centres of the packed column (../shared)")
+add_test(NAME driver.bead_pack
+         COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bead_pack.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes/bead_pack_3d.yaml
+                 ${ISPH_BEADPACK_FILE})
+set_tests_properties(driver.bead_pack PROPERTIES LABELS "driver;walls;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900 SKIP_RETURN_CODE 77)

@@ -22,6 +22,10 @@ TG = "isph:\n  scene: taylor_green_2d\n"
 CH = "isph:\n  scene: poiseuille_2d\n  resolution: 20\n"
 poiseuille = os.path.join(scenes, "poiseuille_2d.yaml")
 spheres_bad = deck("0.5 0.5\n", "spheres_bad.txt")
+beads_short = deck("0.0 0.0 0.0\n1e-3 2e-3\n", "beads_short.txt")
+beads_outside = deck("0.0 0.0 0.0\n5e-3 0.0 0.0\n", "beads_outside.txt")
+beads_empty = deck("# no beads\n", "beads_empty.txt")
+BP = os.path.join(scenes, "bead_pack_3d.yaml")
 cases = [
     # the file itself
     ([os.path.join(tmp, "missing.yaml")], "cannot read deck"),
@@ -119,6 +123,14 @@ cases = [
     ([os.path.join(scenes, "open_channel_2d.yaml"), "--set", "particles.move=lagrangian"], "particles.move must be fixed in open_channel_2d"),
     ([os.path.join(scenes, "open_channel_2d.yaml"), "--set", "inflow.profile=parabolic"], "inflow.profile must be developed or plug, got 'parabolic'"),
     ([os.path.join(scenes, "open_channel_2d.yaml"), "--set", "flow.mean_velocity=0"], "flow.mean_velocity must be > 0"),
+    ([BP, "--set", "beads.file=/nonexistent/beads.dat"], "key 'beads.file': cannot read '/nonexistent/beads.dat'"),
+    ([BP, "--set", f"beads.file={beads_short}"], "key 'beads.file': line 2 of"),
+    ([BP, "--set", f"beads.file={beads_outside}"], "key 'beads.file': bead 2 of"),
+    ([BP, "--set", f"beads.file={beads_empty}"], "holds no bead centres"),
+    ([BP, "--set", f"beads.file={beads_empty}", "--set", "flow.mass_flow_rate=0"], "flow.mass_flow_rate must be > 0"),
+    ([BP, "--set", f"beads.file={beads_empty}", "--set", "column.to=-7e-3"], "column.to must exceed column.from"),
+    ([BP, "--set", f"beads.file={beads_empty}", "--set", "particles.move=lagrangian"], "particles.move must be fixed in bead_pack_3d"),
+    ([BP, "--set", "resolution=1"], "resolution must be at least 2 particles per bead diameter"),
     ([os.path.join(scenes, "cylinder_array_2d.yaml"), "--set", "cylinder.solid_fraction=0.9"], "cylinder.solid_fraction must be in (0, pi/4)"),
     ([os.path.join(scenes, "cavity_2d.yaml"), "--set", "reynolds=-5"], "reynolds must be in (0, 1e5]"),
     ([os.path.join(scenes, "cavity_2d.yaml"), "--set", "fluid.viscosity=0.01"], "--set: unknown key 'fluid.viscosity'"),

@@ -9,6 +9,7 @@
 #include <kernels/WendlandC2.hpp>
 #include <array>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 using namespace Isph;
@@ -83,6 +84,18 @@ template <class Space, int Dim> struct CutLattice {
     list = buildNeighborList(Space(), ConstPointView<Dim, Mem>(x), total, total, w.radius());
     nb = Neighborhood<Dim, Mem>(x, list);
   }
+  /// The largest err(i, x_i) over interiorLayer(1), and how many particles that is.
+  template <class Err> std::pair<double, std::size_t> worstOnLayer(const Err& err) const {
+    auto hx = IsphTest::toHost(x);
+    const auto rows = interiorLayer(1);
+    double worst = 0.0;
+    for (int i : rows) {
+      double xi[Dim];
+      for (int d = 0; d < Dim; ++d) xi[d] = hx(i, d);
+      worst = std::max(worst, err(i, xi));
+    }
+    return {worst, rows.size()};
+  }
   /// Layer particles with at least `fluid` fluid neighbours (the ones a fluid row can see), and not
   /// within one support of the lattice's edges (where the fit's neighbourhood is cut).
   std::vector<int> interiorLayer(int fluid) const {
@@ -120,23 +133,18 @@ template <class Space, int Dim> void checkOutflowVelocity(const double (&n)[Dim]
   for (int d = 0; d < Dim; ++d) nn[d] = n[d] / std::sqrt(len);
   CutLattice<Space, Dim> c(
       n, 3, [&](int d, const double(&x)[Dim]) { return developed<Dim>(d, x, nn); }, [](const double(&)[Dim]) { return 0.0; });
-  const double band = 0.25 * c.w.radius();
-  for (int b = 0; b < 5; ++b)  // as Discretization::extrapolateOutflowVelocity, one rank
+  const double band = openBand(c.w);
+  for (int b = 0; b < open_bands; ++b)  // as Discretization::extrapolateOutflowVelocity, one rank
     extrapolateOutflow(Space(), c.nb, c.n_fluid, c.w, Kokkos::View<const int*, Mem>(c.kind), ConstScalarView<Mem>(c.depth), ConstPointView<Dim, Mem>(c.normal),
                        b * band, (b + 1) * band, c.u);
   auto hu = IsphTest::toHost(c.u);
-  auto hx = IsphTest::toHost(c.x);
-  double worst = 0.0;
-  const auto rows = c.interiorLayer(1);
-  ASSERT_GT(rows.size(), 10u);
-  for (int i : rows) {
-    double xi[Dim];
-    for (int d = 0; d < Dim; ++d) xi[d] = hx(i, d);
+  const auto [worst, count] = c.worstOnLayer([&](int i, const double(&xi)[Dim]) {
     double e = 0.0;
     for (int d = 0; d < Dim; ++d) e = std::max(e, std::abs(hu(i, d) - developed<Dim>(d, xi, nn)));
-    worst = std::max(worst, e);
-  }
-  EXPECT_LT(worst, 1e-10) << "the outflow's velocity continues a developed (along-plane quadratic) field, " << rows.size() << " particles";
+    return e;
+  });
+  ASSERT_GT(count, 10u);
+  EXPECT_LT(worst, 1e-10) << "the outflow's velocity continues a developed (along-plane quadratic) field, " << count << " particles";
 }
 
 template <class Space, int Dim> void checkInflowPressure(const double (&n)[Dim]) {
@@ -148,21 +156,14 @@ template <class Space, int Dim> void checkInflowPressure(const double (&n)[Dim])
   };
   CutLattice<Space, Dim> c(
       n, 2, [](int, const double(&)[Dim]) { return 0.0; }, linear);
-  const double band = 0.25 * c.w.radius();
-  for (int b = 0; b < 5; ++b)  // as Discretization::extrapolateInflowPressure, one rank
+  const double band = openBand(c.w);
+  for (int b = 0; b < open_bands; ++b)  // as Discretization::extrapolateInflowPressure, one rank
     extrapolateInflowPressure(Space(), c.nb, c.n_fluid, c.w, Kokkos::View<const int*, Mem>(c.kind), ConstScalarView<Mem>(c.depth), b * band, (b + 1) * band,
                               c.p);
   auto hp = IsphTest::toHost(c.p);
-  auto hx = IsphTest::toHost(c.x);
-  double worst = 0.0;
-  const auto rows = c.interiorLayer(1);
-  ASSERT_GT(rows.size(), 10u);
-  for (int i : rows) {
-    double xi[Dim];
-    for (int d = 0; d < Dim; ++d) xi[d] = hx(i, d);
-    worst = std::max(worst, std::abs(hp(i) - linear(xi)));
-  }
-  EXPECT_LT(worst, 1e-10) << "the inflow's pressure continues a linear field through every depth, " << rows.size() << " particles";
+  const auto [worst, count] = c.worstOnLayer([&](int i, const double(&xi)[Dim]) { return std::abs(hp(i) - linear(xi)); });
+  ASSERT_GT(count, 10u);
+  EXPECT_LT(worst, 1e-10) << "the inflow's pressure continues a linear field through every depth, " << count << " particles";
 }
 
 }  // namespace

@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""One isph run of a deck with --set keys in a temporary output directory, for the perf/ studies:
+run_deck(isph, deck, sets, env, np=1) -> (exit code, the report's isph map or None, stderr)."""
+import os, subprocess, tempfile
+import yaml
+
+
+def run_deck(isph, deck, sets, env, np=1):
+    with tempfile.TemporaryDirectory() as out:
+        cmd = ([] if np == 1 else ["mpirun", "--oversubscribe", "-np", str(np)]) + [isph, deck, "--output", out]
+        for k in sets:
+            cmd += ["--set", k]
+        p = subprocess.run(cmd, capture_output=True, text=True, env=env)
+        path = os.path.join(out, "report.yaml")
+        rep = yaml.safe_load(open(path))["isph"] if os.path.exists(path) else None
+    return p.returncode, rep, p.stderr
