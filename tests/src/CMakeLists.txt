@@ -14,3 +14,7 @@ isph_add_gtest(step_hygiene
   LIBS isph_core
   RANKS 1 2
   LABELS src)
+isph_add_gtest(voxel_image
+  SOURCES test_voxel_image.cpp
+  LIBS isph_core
+  LABELS src)
