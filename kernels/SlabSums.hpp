@@ -12,6 +12,7 @@ struct SlabSumFields {
   double count = 0.0, p = 0.0, u = 0.0;
 };
 using SlabSum = FieldSums<SlabSumFields>;
+static_assert(sizeof(SlabSum) == 3 * sizeof(double), "a SlabSum is its 3 doubles in a row (one MPI_Allreduce of &count)");
 
 template <class ExecSpace, int Dim>
 SlabSum slabSums(const ExecSpace& space, int n, const Kokkos::View<const int*, typename ExecSpace::memory_space>& kind,

@@ -187,13 +187,15 @@ public:
   void neumannWallRows(const Particles<Dim>& P, const ScalarView<MemSpace>& rows) const {
     shepardWallRows(ExecSpace(), nb_, n_fluid_, w_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.volume), rows);
   }
-  /// Open boundaries: the outflow particles' velocities, the mean of their fluid neighbours' (Neumann).
+  /// Open boundaries: the outflow particles' velocities, the fit along the plane to the fluid's
+  /// (Neumann, kernels/OpenBoundaries.hpp), band by band; u's ghosts must be current on entry, and
+  /// are on return (each band's values go to the ghosts before the next band reads them).
   void extrapolateOutflowVelocity(Particles<Dim>& P) const {
     const double band = openBand(w_);
     for (int b = 0; b < open_bands; ++b) {
-      halo_.update(P.u);
       extrapolateOutflow(ExecSpace(), nb_, n_fluid_, w_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.depth),
                          ConstPointView<Dim, MemSpace>(P.normal), b * band, (b + 1) * band, P.u);
+      halo_.update(P.u);
     }
   }
   /// Open boundaries: the inflow particles' pressure, the linear fit of the fluid's (kernels/OpenBoundaries.hpp);

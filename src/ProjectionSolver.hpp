@@ -310,7 +310,6 @@ private:
     disc_.halo().update(P_.u);
     if (s_.open_boundaries) {  // the open boundaries' values from the fluid's at t^{n+1}, and to their ghosts
       disc_.extrapolateOutflowVelocity(P_);
-      disc_.halo().update(P_.u);
       disc_.extrapolateInflowPressure(P_);  // the next step's halo update of p takes them to the ghosts
     }
     max_speed_ = maxSpeed(comm_, P_.n_owned, P_.u);
