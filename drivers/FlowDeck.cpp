@@ -75,6 +75,7 @@ Teuchos::ParameterList solverDefaults(const std::string& solver, int krylov_bloc
   m.set("multigrid algorithm", std::string("sa"));
   m.set("coarse: type", std::string("KLU2"));
   m.set("coarse: max size", 500);
+  setCoarsestOnOneRank(m);
   m.set("smoother: type", std::string("RELAXATION"));
   m.sublist("smoother: params").set("relaxation: type", std::string("Symmetric Gauss-Seidel"));
   m.set("reuse: type", std::string("RAP"));

@@ -11,6 +11,7 @@ function(isph_kernel_benchmark name)
 endfunction()
 isph_kernel_benchmark(kernels_throughput)
 isph_kernel_benchmark(mls_cost)
+isph_kernel_benchmark(mls_solve)
 
 # Kokkos Tools library: kernel times and allocations by label (KOKKOS_PROFILE_LIBRARY=...)
 add_library(isph_kokkos_profile MODULE kokkos_profile.cpp)

@@ -14,9 +14,10 @@ Model of one step at n particles per rank on P ranks (every assumption is a flag
                 solve's iterations, plus --fixed-reductions per step (maximum speed, weighted means,
                 checks, null-space removal);
   iterations(P) Poisson iterations grow as 1 + g log2 P, g fitted to the measured 1, 2, 4 ranks
-                (uncoupled aggregation: aggregates stop at rank boundaries);
-  coarse(P)     the coarse level is gathered to one rank (Amesos2 KLU2, coarse: max size rows):
-                --coarse-latency x log2 P per V-cycle.
+                (flat since the coarsest level went onto one rank: README, fifth round);
+  coarse(P)     the coarsest level lives on one rank (MueLu repartitioning, Amesos2 KLU2, at most
+                coarse: max size rows): --coarse-latency x log2 P per V-cycle for its gather and
+                scatter; the intermediate levels' shrinking rank counts are not modelled.
 The published reference point: 134 M particles on 32,768 cores, about 4,100 particles per core
 (Trask et al.); the source gives the count, not a time per step, so the table states the
 projected efficiency there and nothing is fitted to it.

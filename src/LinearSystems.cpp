@@ -245,7 +245,9 @@ std::vector<std::pair<double, double>> levels(const Teuchos::RCP<prec_t>& M) {
   for (int l = 0; l < H->GetNumLevels(); ++l) {
     const auto level = H->GetLevel(l);
     if (!level->IsAvailable("A")) continue;
-    const auto A = level->Get<Teuchos::RCP<Xpetra::Matrix<SC, LO, GO, NO>>>("A");
+    // a level repartitioned onto fewer ranks holds an Operator, null on the ranks left out
+    const auto A = Teuchos::rcp_dynamic_cast<Xpetra::Matrix<SC, LO, GO, NO>>(level->Get<Teuchos::RCP<Xpetra::Operator<SC, LO, GO, NO>>>("A"));
+    if (A.is_null()) continue;
     out.emplace_back(static_cast<double>(A->getGlobalNumRows()), static_cast<double>(A->getGlobalNumEntries()));
   }
   return out;

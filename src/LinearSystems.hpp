@@ -47,6 +47,10 @@ const Choices<PreconditionerReuse>& preconditionerReuses();
 /// system `name`; throws std::invalid_argument naming the key `solver.NAME....` and its options.
 SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterList& p);
 
+/// MueLu settings that put the coarsest level onto one rank (repartitioning with a
+/// subcommunicator), where KLU2 solves it exactly at any rank count; the decks' default.
+void setCoarsestOnOneRank(Teuchos::ParameterList& muelu);
+
 struct SolveStats {
   int iterations = 0;
   double achieved_tolerance = 0.0;

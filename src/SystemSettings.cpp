@@ -22,6 +22,19 @@ const Choices<PreconditionerType>& preconditionerTypes() {
   return c;
 }
 
+void setCoarsestOnOneRank(Teuchos::ParameterList& muelu) {
+  // Amesos2's KLU2 in Trilinos 13.2 solves a matrix distributed over (or merely held in a
+  // communicator of) more than one rank wrongly: relative residual 0.18-0.64 on 2 and 4 ranks,
+  // 1e-13 on one (README "The coarse solve on more than one rank"); it made the Poisson
+  // iterations grow with the rank count. A level with fewer than 800 rows per rank goes onto
+  // fewer ranks, the coarsest (<= coarse: max size rows) onto one, in a communicator of its own.
+  muelu.set("repartition: enable", true);
+  muelu.set("repartition: start level", 1);
+  muelu.set("repartition: min rows per proc", 800);
+  muelu.set("repartition: use subcommunicators", true);
+  muelu.set("repartition: partitioner", std::string("zoltan2"));
+}
+
 SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterList& p) {
   SystemSettings s;
   s.solver = choose("solver." + name + ".solver", p.get<std::string>("solver"), krylovSolvers());
@@ -51,6 +64,15 @@ SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterL
     if (s.refresh_every > 1 && !(s.filter > 0.0 && s.reuse == PreconditionerReuse::Refresh))
       throw std::invalid_argument(key + ": > 1 needs preconditioner.reuse refresh and preconditioner.filter > 0 (the hierarchy applied between refreshes "
                                         "keeps the filtered matrix it was built on; the full matrix's storage is refilled every step)");
+  }
+  if (s.type == PreconditionerType::Amg && s.muelu.get<bool>("repartition: enable", false) &&
+      s.muelu.get<std::string>("coarse: type", "") == "KLU2") {  // the coarsest level on one rank (setCoarsestOnOneRank)
+    const int coarse = s.muelu.get<int>("coarse: max size", 2000), per_rank = s.muelu.get<int>("repartition: min rows per proc", 800);
+    if (coarse >= per_rank)
+      throw std::invalid_argument("solver." + name + ".MueLu.coarse: max size is " + std::to_string(coarse) +
+                                  ": with KLU2 and repartitioning it must be below repartition: min rows per proc (" + std::to_string(per_rank) +
+                                  "), so that the coarsest level goes onto one rank (KLU2 of Trilinos 13.2 solves a matrix across ranks wrongly); "
+                                  "raise that one too");
   }
   if (s.type == PreconditionerType::Chebyshev) {  // MueLu's one level is its "coarse" solver: a Chebyshev smoother
     s.muelu.set("max levels", 1);

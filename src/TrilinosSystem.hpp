@@ -130,6 +130,7 @@ struct System {
     if (M.is_null() || new_maps || settings.reuse == PreconditionerReuse::Rebuild) {
       Teuchos::ParameterList ml(*muelu);
       ml.sublist("user data").set("Coordinates", coordinates);
+      coarsenBeyondTheFineLevel(ml);
       M = MueLu::CreateTpetraPreconditioner(Teuchos::rcp_implicit_cast<op_t>(B), ml);
       problem = Teuchos::null;
       s.setup = SolveStats::Setup::Built;
@@ -158,6 +159,16 @@ struct System {
     Kokkos::fence();
     s.solve_seconds = MPI_Wtime() - t;
     return s;
+  }
+
+  /// A matrix no larger than `coarse: max size` would be MueLu's only level, its KLU2 solve
+  /// spread over every rank, which Amesos2 13.2 gets wrong (setCoarsestOnOneRank): with more
+  /// than one rank and repartitioning on, one coarsening, whose level goes onto one rank.
+  void coarsenBeyondTheFineLevel(Teuchos::ParameterList& ml) const {
+    const auto rows = static_cast<long long>(A->getGlobalNumRows());
+    if (A->getComm()->getSize() > 1 && ml.get<bool>("repartition: enable", false) && ml.get<std::string>("coarse: type", "") == "KLU2" &&
+        ml.get<int>("max levels", 10) > 1 && rows <= ml.get<int>("coarse: max size", 2000))
+      ml.set("coarse: max size", static_cast<int>(rows > 2 ? rows / 2 : 1));
   }
 
   /// Belos's GMRES returns Unconverged after a loss of accuracy (its implicit and explicit

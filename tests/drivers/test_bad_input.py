@@ -89,6 +89,7 @@ cases = [
     ([tg, "--set", "solver.poisson.preconditioner.filter=1.5"], "solver.poisson.preconditioner.filter is 1.5"),
     ([tg, "--set", "solver.poisson.preconditioner.refresh_every=0"], "solver.poisson.preconditioner.refresh_every is 0"),
     ([tg, "--set", "solver.poisson.preconditioner.refresh_every=2"], "needs preconditioner.reuse refresh and preconditioner.filter > 0"),
+    ([tg, "--set", "solver.poisson.MueLu.coarse: max size=2000"], "solver.poisson.MueLu.coarse: max size is 2000: with KLU2 and repartitioning it must be below"),
     ([tg, "--set", "solver.poisson.null_space=ignore"], "solver.poisson.null_space must be shift or pin"),
     ([tg, "--set", "solver.poisson.null_space_shift=0"], "null_space_shift must be in (0, 1e-3)"),
     ([tg, "--set", "output.every=5"], "output.every > 0 needs --output DIR"),

@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Benchmark mode at 2 ranks, quick setting: the report is VALID with every check PASSED and the
 figures a user ranks machines by; an impossible threshold makes it INVALID (exit 1), still with
-its numbers and the failed check named."""
+its numbers and the failed check named; the same problem on 1, 2 and 4 ranks takes the same
+Poisson iterations."""
 import sys
 from flowtest import check, finish, run
 
@@ -29,4 +30,18 @@ check(code == 1 and rep is not None and rep["benchmark"]["result"] == "INVALID",
 if rep:
     check(rep["benchmark"]["checks"]["verification_error"]["result"] == "FAILED", "the failed check is named")
     check(rep["benchmark"]["fom"]["particle_steps_per_s"] > 0, "an INVALID run still reports its FOM")
+# the same 8,000 particles on 1, 2 and 4 ranks: the Poisson solve's multigrid is the same
+# algorithm at every rank count (its coarsest level on one rank), so its iterations are too
+# (they were 10.2 / 13.5 / 13.5 with KLU2 solving a coarse level spread over ranks)
+runs = {}
+for np in (1, 2, 4):
+    code, rep, err = run(isph, deck, ["benchmark.quick=true", f"benchmark.particles_per_rank={8000 // np}", "progress.every=0"], np=np)
+    check(code == 0 and rep is not None and rep["valid"], f"8,000 particles on {np} ranks: valid {err[-300:] if code else ''}")
+    if rep:
+        runs[np] = (rep["benchmark"]["solver"]["poisson_iterations_mean"], rep["error"]["velocity_rms_relative"])
+if 1 in runs:
+    for np in (2, 4):
+        if np in runs:
+            check(runs[np][0] <= 1.05 * runs[1][0], f"np={np} Poisson iterations {runs[np][0]:.2f} within 5% of np=1's {runs[1][0]:.2f}")
+            check(abs(runs[np][1] - runs[1][1]) <= 1e-8 * runs[1][1], f"np={np} error {runs[np][1]:.10e} equals np=1's {runs[1][1]:.10e} to 1e-8")
 finish("bench")

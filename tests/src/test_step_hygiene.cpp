@@ -37,24 +37,15 @@ void onAllocate(Kokkos::Tools::SpaceHandle, const char* label, const void*, uint
 }
 
 /// What a step may do inside Trilinos, and why. Everything labelled Isph:: is never allowed.
+/// (Amesos2's per-solve gather of a coarse level spread over ranks, allowed before, is gone: the
+/// coarsest level sits on one rank, setCoarsestOnOneRank.)
 const std::vector<std::pair<std::string, std::string>> allowed_allocations = {
     {"MV::DualView", "Belos 13.2 GMRES allocates its Krylov basis (Num Blocks + 1 vectors) in every solve()"},
-    {"lgMap", "Amesos2 13.2 KLU2 on a distributed coarse level builds its gather Export in every coarse solve"},
 };
-/// The Amesos2 coarse-level items are sized by the coarsest level (coarse: max size), not by
-/// the particles; they must stay below this.
-constexpr std::uint64_t coarse_level_bytes = 64 * 1024;
-const std::vector<std::string> coarse_level_labels = {"lgMap", "exportLIDs", "remoteLIDs", "permuteFromLIDs", "permuteToLIDs", "MV::DualView <- "};
 const std::vector<std::pair<std::string, std::string>> allowed_copies = {
     {"MV::DualView <- MV::DualView", "Belos copies Krylov vectors with Tpetra::deep_copy (device to device on a GPU build)"},
     {"MV::DualView <- dst", "Tpetra MultiVector assign inside Belos (device to device)"},
     {"dst <- MV::DualView", "Tpetra MultiVector assign inside Belos (device to device)"},
-    {"MV::DualView <- ", "Amesos2 KLU2 gathers the coarse right-hand side (coarse-level sized)"},
-    {"exportLIDs <- exportLIDs", "Amesos2's per-solve coarse Export (coarse-level sized)"},
-    {"remoteLIDs <- remoteLIDs", "Amesos2's per-solve coarse Export"},
-    {"permuteFromLIDs <- permuteFromLIDs", "Amesos2's per-solve coarse Export"},
-    {"permuteToLIDs <- permuteToLIDs", "Amesos2's per-solve coarse Export"},
-    {"lgMap <- lgMap", "Amesos2's per-solve coarse Export"},
 };
 constexpr std::uint64_t scalar_copy_bytes = 1024;  // unlabelled copies this small: reduction results (dots, norms)
 
@@ -67,6 +58,7 @@ Teuchos::ParameterList systemParams() {
   p.sublist("MueLu").set("verbosity", std::string("none"));
   p.sublist("MueLu").set("coarse: type", std::string("KLU2"));
   p.sublist("MueLu").set("coarse: max size", 100);  // a coarse level well below the fine one, as the decks' 500 at scale
+  setCoarsestOnOneRank(p.sublist("MueLu"));         // as the decks
   return p;
 }
 
@@ -95,14 +87,11 @@ template <class Solver> void checkTwoSteps(Solver& solver) {
     bool ok = what.find("Isph::") == std::string::npos && (what == " <- " ? size <= scalar_copy_bytes : false);
     ok = ok || (what == "dst <- Isph::NeighborList::offset" && size <= offsets_bytes);
     for (const auto& a : allowed_copies) ok = ok || what == a.first;
-    for (const auto& c : coarse_level_labels)
-      if (what.rfind(c, 0) == 0 && size > coarse_level_bytes) ok = false;
     if (!ok) ADD_FAILURE() << "deep copy in a time step: " << what << " (" << size << " bytes)";
   }
   for (const auto& [label, size] : events.large_allocations) {
     bool ok = false;
     for (const auto& a : allowed_allocations) ok = ok || label.rfind(a.first, 0) == 0;
-    if (label == "lgMap" && size > coarse_level_bytes) ok = false;
     ok = ok || (label == "dst" && size <= offsets_bytes);  // the row offsets' host mirror (above)
     if (!ok) ADD_FAILURE() << "allocation in a time step: '" << label << "' " << size << " bytes";
   }
