@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Benchmark (not a test): the MLS fit's small dense solves in registers (kernels/MlsFit.hpp:
+// moments and Cholesky per particle in one kernel) against KokkosBatched (perf/MlsFitBatched.hpp:
+// moments into a View, SerialLU + SerialSolveLU, Unblocked and Blocked), on a 0.25 dx perturbed
+// periodic lattice with h = 1.5 dx, orders 2-4 in 2D and 3D. Prints ns per particle of each fit,
+// the factor's share of it, the bytes per particle the batched moments need, and the largest
+// difference between the two fits' weights relative to the largest weight.
+//   mls_solve [--side2 N] [--side3 N] [--repeats R] [--tiny]
+#include "MlsFitBatched.hpp"
+#include <kernels/Lattice.hpp>
+#include <kernels/PeriodicImages.hpp>
+#include <kernels/WendlandC2.hpp>
+#include "Timing.hpp"
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+using namespace Isph;
+using Space = Kokkos::DefaultExecutionSpace;
+using Mem = Space::memory_space;
+
+namespace {
+
+template <int Dim> struct Points {
+  WendlandC2<Dim> w{1.0};
+  WithImages<Dim, Mem> pts;
+  NeighborList<Mem> list;
+  Neighborhood<Dim, Mem> nb;
+  int n = 0;
+  explicit Points(int side) : w(1.5 / side) {
+    Space space;
+    const auto box = Box<Dim>::periodicCube(0.0, 1.0);
+    const auto x = makeLattice(space, box, uniformCounts<Dim>(side), 0.25, 3);
+    n = static_cast<int>(x.extent(0));
+    pts = appendPeriodicImages(space, ConstPointView<Dim, Mem>(x), n, box, w.radius());
+    list = buildNeighborList(space, ConstPointView<Dim, Mem>(pts.x), n, n + pts.numImages(), w.radius());
+    nb = Neighborhood<Dim, Mem>(pts.x, list);
+  }
+};
+
+/// max |a - b| / max |a| over the weights z of two fits.
+template <class Z> double relativeDifference(const Z& a, const Z& b) {
+  double d = 0.0, m = 0.0;
+  Kokkos::parallel_reduce(
+      "Isph::MlsSolve::difference", Kokkos::RangePolicy<Space>(0, static_cast<int>(a.extent(0))),
+      KOKKOS_LAMBDA(int i, double& dd, double& mm) {
+        for (size_t o = 0; o < a.extent(1); ++o)
+          for (size_t q = 0; q < a.extent(2); ++q) {
+            const double e = Kokkos::Experimental::fabs(a(i, o, q) - b(i, o, q)), v = Kokkos::Experimental::fabs(a(i, o, q));
+            dd = e > dd ? e : dd;
+            mm = v > mm ? v : mm;
+          }
+      },
+      Kokkos::Max<double>(d), Kokkos::Max<double>(m));
+  return m > 0.0 ? d / m : d;
+}
+
+template <int Dim, int Order> void compare(Points<Dim>& P, int repeats) {
+  using namespace KokkosBatched;
+  Space space;
+  MlsOperators<Dim, Order, Mem> reg(P.n, P.w.radius()), unb(P.n, P.w.radius()), blk(P.n, P.w.radius());
+  IsphPerf::BatchedMlsStorage<Dim, Order, Mem> store(P.n);
+  int bad = 0;
+  const double t_reg = IsphPerf::timeIt(repeats, [&] { bad += computeMlsFit(space, P.nb, P.w, reg) ? 1 : 0; }).median;
+  const double t_unb = IsphPerf::timeIt(repeats, [&] { bad += IsphPerf::computeMlsFitBatched<Algo::LU::Unblocked>(space, P.nb, P.w, unb, store); }).median;
+  const double t_blk = IsphPerf::timeIt(repeats, [&] { bad += IsphPerf::computeMlsFitBatched<Algo::LU::Blocked>(space, P.nb, P.w, blk, store); }).median;
+  // the moments alone (the part the two share), by a fit whose solve is a no-op: the batched
+  // moments kernel, timed on its own
+  const double t_mom = IsphPerf::timeIt(repeats, [&] {
+                         const auto M = store.M;
+                         const auto nb = P.nb;
+                         const auto w = P.w;
+                         const auto ops = reg;
+                         Kokkos::parallel_for(
+                             "Isph::MlsSolve::moments", Kokkos::RangePolicy<Space>(0, P.n), KOKKOS_LAMBDA(int i) {
+                               constexpr int Q = MlsOperators<Dim, Order, Mem>::Q;
+                               double m[Q][Q];
+                               Detail::mlsMoments<Dim, Order, Mem>(nb, w, ops, i, m);
+                               for (int a = 0; a < Q; ++a)
+                                 for (int b = 0; b <= a; ++b) M(i, a, b) = m[a][b];
+                             });
+                         Kokkos::fence();
+                       }).median;
+  constexpr int Q = MlsOperators<Dim, Order, Mem>::Q;
+  const double per = 1e9 / P.n;
+  std::printf("%dD m=%d Q=%2d %7d particles %5.1f pairs/p | registers %8.1f | batched unblocked %8.1f  blocked %8.1f ns/p | moments alone %8.1f | "
+              "batched storage %6.0f B/p | weights differ by %.1e (unblocked) %.1e (blocked)%s\n",
+              Dim, Order, Q, P.n, double(P.list.numPairs()) / P.n, t_reg * per, t_unb * per, t_blk * per, t_mom * per, 8.0 * Q * (Q + Dim + 1),
+              relativeDifference(reg.z, unb.z), relativeDifference(reg.z, blk.z), bad ? "  (a fit failed)" : "");
+}
+
+template <int Dim> void run(int side, int repeats) {
+  Points<Dim> P(side);
+  compare<Dim, 2>(P, repeats);
+  compare<Dim, 3>(P, repeats);
+  compare<Dim, 4>(P, repeats);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Kokkos::ScopeGuard kokkos(argc, argv);
+  int side2 = 256, side3 = 40, repeats = 5;
+  for (int a = 1; a < argc; ++a) {
+    if (!std::strcmp(argv[a], "--tiny")) {
+      side2 = 12;
+      side3 = 8;
+      repeats = 1;
+    } else if (!std::strcmp(argv[a], "--side2") && a + 1 < argc) {
+      side2 = std::atoi(argv[++a]);
+    } else if (!std::strcmp(argv[a], "--side3") && a + 1 < argc) {
+      side3 = std::atoi(argv[++a]);
+    } else if (!std::strcmp(argv[a], "--repeats") && a + 1 < argc) {
+      repeats = std::max(1, std::atoi(argv[++a]));
+    } else {
+      std::fprintf(stderr, "usage: mls_solve [--side2 N] [--side3 N] [--repeats R] [--tiny]\n");
+      return 2;
+    }
+  }
+  run<2>(side2, repeats);
+  run<3>(side3, repeats);
+  return 0;
+}
