@@ -61,4 +61,47 @@ int computeMlsFitBatched(const ExecSpace& space, const Isph::Neighborhood<Dim, t
   return failed;
 }
 
+/// The same two kernels with the register Cholesky of kernels/SmallDense.hpp in the second:
+/// tells the split (moments through memory) apart from the factorisation.
+template <class ExecSpace, int Dim, int Order, class Kernel>
+int computeMlsFitSplit(const ExecSpace& space, const Isph::Neighborhood<Dim, typename ExecSpace::memory_space>& nb, const Kernel& w,
+                       const Isph::MlsOperators<Dim, Order, typename ExecSpace::memory_space>& ops,
+                       const BatchedMlsStorage<Dim, Order, typename ExecSpace::memory_space>& store) {
+  using Mem = typename ExecSpace::memory_space;
+  using Ops = Isph::MlsOperators<Dim, Order, Mem>;
+  using Basis = typename Ops::Basis;
+  constexpr int Q = Ops::Q;
+  const auto M = store.M;
+  const auto z = ops.z;
+  const double inv_eps = ops.inv_eps;
+  Kokkos::parallel_for(
+      "Isph::MlsBatched::moments", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
+        double m[Q][Q];
+        Isph::Detail::mlsMoments<Dim, Order, Mem>(nb, w, ops, i, m);
+        for (int a = 0; a < Q; ++a)
+          for (int b = 0; b <= a; ++b) M(i, a, b) = m[a][b];
+      });
+  int failed = 0;
+  Kokkos::parallel_reduce(
+      "Isph::MlsBatched::choleskySolve", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows),
+      KOKKOS_LAMBDA(int i, int& bad) {
+        double m[Q][Q];
+        for (int a = 0; a < Q; ++a)
+          for (int b = 0; b <= a; ++b) m[a][b] = M(i, a, b);
+        const bool ok = Isph::choleskyFactor<Q>(m, 1e-12);
+        for (int o = 0; o <= Dim; ++o) {
+          double t[Q] = {};
+          if (o < Dim)
+            t[Basis::linear(o)] = inv_eps;
+          else if (Order >= 2)
+            for (int d = 0; d < Dim; ++d) t[Basis::square(d)] = 2.0 * inv_eps * inv_eps;
+          if (ok) Isph::choleskySolve<Q>(m, t);
+          for (int q = 0; q < Q; ++q) z(i, o, q) = ok ? t[q] : 0.0;
+        }
+        bad += ok ? 0 : 1;
+      },
+      failed);
+  return failed;
+}
+
 }  // namespace IsphPerf

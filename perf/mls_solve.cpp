@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Benchmark (not a test): the MLS fit's small dense solves in registers (kernels/MlsFit.hpp:
 // moments and Cholesky per particle in one kernel) against KokkosBatched (perf/MlsFitBatched.hpp:
-// moments into a View, SerialLU + SerialSolveLU, Unblocked and Blocked), on a 0.25 dx perturbed
+// moments into a View, SerialLU + SerialSolveLU, Unblocked and Blocked; and the same split with
+// the register Cholesky in the second kernel), on a 0.25 dx perturbed
 // periodic lattice with h = 1.5 dx, orders 2-4 in 2D and 3D. Prints ns per particle of each fit,
 // the factor's share of it, the bytes per particle the batched moments need, and the largest
 // difference between the two fits' weights relative to the largest weight.
@@ -59,12 +60,13 @@ template <class Z> double relativeDifference(const Z& a, const Z& b) {
 template <int Dim, int Order> void compare(Points<Dim>& P, int repeats) {
   using namespace KokkosBatched;
   Space space;
-  MlsOperators<Dim, Order, Mem> reg(P.n, P.w.radius()), unb(P.n, P.w.radius()), blk(P.n, P.w.radius());
+  MlsOperators<Dim, Order, Mem> reg(P.n, P.w.radius()), unb(P.n, P.w.radius()), blk(P.n, P.w.radius()), spl(P.n, P.w.radius());
   IsphPerf::BatchedMlsStorage<Dim, Order, Mem> store(P.n);
   int bad = 0;
   const double t_reg = IsphPerf::timeIt(repeats, [&] { bad += computeMlsFit(space, P.nb, P.w, reg) ? 1 : 0; }).median;
   const double t_unb = IsphPerf::timeIt(repeats, [&] { bad += IsphPerf::computeMlsFitBatched<Algo::LU::Unblocked>(space, P.nb, P.w, unb, store); }).median;
   const double t_blk = IsphPerf::timeIt(repeats, [&] { bad += IsphPerf::computeMlsFitBatched<Algo::LU::Blocked>(space, P.nb, P.w, blk, store); }).median;
+  const double t_spl = IsphPerf::timeIt(repeats, [&] { bad += IsphPerf::computeMlsFitSplit(space, P.nb, P.w, spl, store); }).median;
   // the moments alone (the part the two share), by a fit whose solve is a no-op: the batched
   // moments kernel, timed on its own
   const double t_mom = IsphPerf::timeIt(repeats, [&] {
@@ -84,10 +86,11 @@ template <int Dim, int Order> void compare(Points<Dim>& P, int repeats) {
                        }).median;
   constexpr int Q = MlsOperators<Dim, Order, Mem>::Q;
   const double per = 1e9 / P.n;
-  std::printf("%dD m=%d Q=%2d %7d particles %5.1f pairs/p | registers %8.1f | batched unblocked %8.1f  blocked %8.1f ns/p | moments alone %8.1f | "
-              "batched storage %6.0f B/p | weights differ by %.1e (unblocked) %.1e (blocked)%s\n",
-              Dim, Order, Q, P.n, double(P.list.numPairs()) / P.n, t_reg * per, t_unb * per, t_blk * per, t_mom * per, 8.0 * Q * (Q + Dim + 1),
-              relativeDifference(reg.z, unb.z), relativeDifference(reg.z, blk.z), bad ? "  (a fit failed)" : "");
+  std::printf(
+      "%dD m=%d Q=%2d %7d particles %5.1f pairs/p | registers %8.1f | batched unblocked %8.1f  blocked %8.1f | split, register Cholesky %8.1f ns/p | moments alone %8.1f | "
+      "batched storage %6.0f B/p | weights differ by %.1e (unblocked) %.1e (blocked) %.1e (split)%s\n",
+      Dim, Order, Q, P.n, double(P.list.numPairs()) / P.n, t_reg * per, t_unb * per, t_blk * per, t_spl * per, t_mom * per, 8.0 * Q * (Q + Dim + 1),
+      relativeDifference(reg.z, unb.z), relativeDifference(reg.z, blk.z), relativeDifference(reg.z, spl.z), bad ? "  (a fit failed)" : "");
 }
 
 template <int Dim> void run(int side, int repeats) {
