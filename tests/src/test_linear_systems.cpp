@@ -31,6 +31,8 @@ Teuchos::ParameterList systemParams(const std::string& solver) {
   p.sublist("MueLu").set("verbosity", std::string("none"));
   p.sublist("MueLu").set("coarse: type", std::string("KLU2"));
   p.sublist("MueLu").set("reuse: type", std::string("RAP"));
+  p.sublist("MueLu").set("coarse: max size", 500);
+  setCoarsestOnOneRank(p.sublist("MueLu"));  // as the decks (KLU2 of Trilinos 13.2 needs it on more than one rank)
   return p;
 }
 
