@@ -19,6 +19,27 @@ template <int Dim, int Order, class MemSpace> struct BatchedMlsStorage {
   explicit BatchedMlsStorage(int n) : M("Isph::MlsBatched::M", n, Q, Q), B("Isph::MlsBatched::B", n, Q, Dim + 1) {}
 };
 
+namespace Detail {
+/// M(i) = the moments of row i (both triangles when `full`, else the lower one).
+template <class ExecSpace, int Dim, int Order, class Kernel>
+void momentsIntoView(const ExecSpace& space, const Isph::Neighborhood<Dim, typename ExecSpace::memory_space>& nb, const Kernel& w,
+                     const Isph::MlsOperators<Dim, Order, typename ExecSpace::memory_space>& ops,
+                     const Kokkos::View<double***, Kokkos::LayoutRight, typename ExecSpace::memory_space>& M, bool full) {
+  using Mem = typename ExecSpace::memory_space;
+  constexpr int Q = Isph::MlsOperators<Dim, Order, Mem>::Q;
+  Kokkos::parallel_for(
+      "Isph::MlsBatched::moments", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
+        double m[Q][Q];
+        Isph::Detail::mlsMoments<Dim, Order, Mem>(nb, w, ops, i, m);
+        for (int a = 0; a < Q; ++a)
+          for (int b = 0; b <= a; ++b) {
+            M(i, a, b) = m[a][b];
+            if (full) M(i, b, a) = m[a][b];
+          }
+      });
+}
+}  // namespace Detail
+
 /// Fits every row into ops.z as computeMlsFit does, with ArgAlgo (KokkosBatched::Algo::LU::
 /// Unblocked or Blocked) for the factor and the solves. Returns the rows whose factor failed.
 template <class ArgAlgo, class ExecSpace, int Dim, int Order, class Kernel>
@@ -33,24 +54,18 @@ int computeMlsFitBatched(const ExecSpace& space, const Isph::Neighborhood<Dim, t
   const auto B = store.B;
   const auto z = ops.z;
   const double inv_eps = ops.inv_eps;
-  Kokkos::parallel_for(
-      "Isph::MlsBatched::moments", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
-        double m[Q][Q];
-        Isph::Detail::mlsMoments<Dim, Order, Mem>(nb, w, ops, i, m);
-        for (int a = 0; a < Q; ++a)
-          for (int b = 0; b <= a; ++b) M(i, a, b) = M(i, b, a) = m[a][b];
-        for (int q = 0; q < Q; ++q)
-          for (int o = 0; o <= Dim; ++o) B(i, q, o) = 0.0;
-        for (int d = 0; d < Dim; ++d) B(i, Basis::linear(d), d) = inv_eps;
-        if (Order >= 2)
-          for (int d = 0; d < Dim; ++d) B(i, Basis::square(d), Dim) = 2.0 * inv_eps * inv_eps;
-      });
+  Detail::momentsIntoView(space, nb, w, ops, M, true);
   int failed = 0;
   Kokkos::parallel_reduce(
       "Isph::MlsBatched::factorSolve", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows),
       KOKKOS_LAMBDA(int i, int& bad) {
         const auto Mi = Kokkos::subview(M, i, Kokkos::ALL(), Kokkos::ALL());
         const auto Bi = Kokkos::subview(B, i, Kokkos::ALL(), Kokkos::ALL());
+        for (int q = 0; q < Q; ++q)
+          for (int o = 0; o <= Dim; ++o) Bi(q, o) = 0.0;
+        for (int d = 0; d < Dim; ++d) Bi(Basis::linear(d), d) = inv_eps;
+        if (Order >= 2)
+          for (int d = 0; d < Dim; ++d) Bi(Basis::square(d), Dim) = 2.0 * inv_eps * inv_eps;
         const int r =
             KokkosBatched::SerialLU<ArgAlgo>::invoke(Mi, 1e-300) + KokkosBatched::SerialSolveLU<KokkosBatched::Trans::NoTranspose, ArgAlgo>::invoke(Mi, Bi);
         for (int o = 0; o <= Dim; ++o)
@@ -74,13 +89,7 @@ int computeMlsFitSplit(const ExecSpace& space, const Isph::Neighborhood<Dim, typ
   const auto M = store.M;
   const auto z = ops.z;
   const double inv_eps = ops.inv_eps;
-  Kokkos::parallel_for(
-      "Isph::MlsBatched::moments", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
-        double m[Q][Q];
-        Isph::Detail::mlsMoments<Dim, Order, Mem>(nb, w, ops, i, m);
-        for (int a = 0; a < Q; ++a)
-          for (int b = 0; b <= a; ++b) M(i, a, b) = m[a][b];
-      });
+  Detail::momentsIntoView(space, nb, w, ops, M, false);
   int failed = 0;
   Kokkos::parallel_reduce(
       "Isph::MlsBatched::choleskySolve", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows),

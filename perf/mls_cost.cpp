@@ -10,12 +10,10 @@
 #include <kernels/CorrectedLaplacian.hpp>
 #include <kernels/GradientCorrection.hpp>
 #include <kernels/LaplacianCorrection.hpp>
-#include <kernels/Lattice.hpp>
 #include <kernels/MlsGradient.hpp>
 #include <kernels/MlsLaplacian.hpp>
-#include <kernels/PeriodicImages.hpp>
 #include <kernels/Volume.hpp>
-#include <kernels/WendlandC2.hpp>
+#include "PeriodicPoints.hpp"
 #include "Timing.hpp"
 #include <algorithm>
 #include <chrono>
@@ -35,29 +33,17 @@ template <class F> double medianSeconds(int repeats, const F& f) {
   return IsphPerf::timeIt(repeats, f).median;
 }
 
-template <int Dim> struct Lattice {
-  WendlandC2<Dim> w{1.0};
-  WithImages<Dim, Mem> pts;
-  NeighborList<Mem> list;
-  Neighborhood<Dim, Mem> nb;
+template <int Dim> struct Lattice : IsphPerf::PeriodicPoints<Dim> {
   ScalarView<Mem> V, f, lap, coeff;
   PointView<Dim, Mem> grad;
-  int n = 0;
-  explicit Lattice(int side) : w(1.5 / side) {
-    Space space;
-    const auto box = Box<Dim>::periodicCube(0.0, 1.0);
-    const auto x = makeLattice(space, box, uniformCounts<Dim>(side), 0.25, 3);
-    n = static_cast<int>(x.extent(0));
-    pts = appendPeriodicImages(space, ConstPointView<Dim, Mem>(x), n, box, w.radius());
-    const int total = n + pts.numImages();
-    list = buildNeighborList(space, ConstPointView<Dim, Mem>(pts.x), n, total, w.radius());
-    nb = Neighborhood<Dim, Mem>(pts.x, list);
+  explicit Lattice(int side) : IsphPerf::PeriodicPoints<Dim>(side) {
+    const int total = this->total, n = this->n;
     V = ScalarView<Mem>("Isph::MlsCost::V", total);
     f = ScalarView<Mem>("Isph::MlsCost::f", total);
     lap = ScalarView<Mem>("Isph::MlsCost::lap", n);
-    coeff = ScalarView<Mem>("Isph::MlsCost::coeff", list.numPairs());
+    coeff = ScalarView<Mem>("Isph::MlsCost::coeff", this->list.numPairs());
     grad = PointView<Dim, Mem>("Isph::MlsCost::grad", n);
-    const auto X = pts.x;
+    const auto X = this->pts.x;
     const auto F = f;
     Kokkos::parallel_for(
         "Isph::MlsCost::field", Kokkos::RangePolicy<Space>(0, total), KOKKOS_LAMBDA(int i) {
@@ -68,15 +54,15 @@ template <int Dim> struct Lattice {
   }
   /// Relative RMS errors of grad and of the Laplacian from the matrix rows (sum_k a_k f(index_k)).
   std::array<double, 2> errors() const {
-    const auto X = pts.x;
+    const auto X = this->pts.x;
     const auto g = grad;
     const auto F = f;
     const auto a = coeff;
-    const auto nbr = nb;
+    const auto nbr = this->nb;
     double s[4] = {};
     const double k = 2.0 * M_PI;
     Kokkos::parallel_reduce(
-        "Isph::MlsCost::errors", Kokkos::RangePolicy<Space>(0, n),
+        "Isph::MlsCost::errors", Kokkos::RangePolicy<Space>(0, this->n),
         KOKKOS_LAMBDA(int i, double& eg, double& ng, double& el, double& nl) {
           for (int d = 0; d < Dim; ++d) {
             double gd = k;

@@ -8,9 +8,7 @@
 // difference between the two fits' weights relative to the largest weight.
 //   mls_solve [--side2 N] [--side3 N] [--repeats R] [--tiny]
 #include "MlsFitBatched.hpp"
-#include <kernels/Lattice.hpp>
-#include <kernels/PeriodicImages.hpp>
-#include <kernels/WendlandC2.hpp>
+#include "PeriodicPoints.hpp"
 #include "Timing.hpp"
 #include <algorithm>
 #include <cstdio>
@@ -23,22 +21,7 @@ using Mem = Space::memory_space;
 
 namespace {
 
-template <int Dim> struct Points {
-  WendlandC2<Dim> w{1.0};
-  WithImages<Dim, Mem> pts;
-  NeighborList<Mem> list;
-  Neighborhood<Dim, Mem> nb;
-  int n = 0;
-  explicit Points(int side) : w(1.5 / side) {
-    Space space;
-    const auto box = Box<Dim>::periodicCube(0.0, 1.0);
-    const auto x = makeLattice(space, box, uniformCounts<Dim>(side), 0.25, 3);
-    n = static_cast<int>(x.extent(0));
-    pts = appendPeriodicImages(space, ConstPointView<Dim, Mem>(x), n, box, w.radius());
-    list = buildNeighborList(space, ConstPointView<Dim, Mem>(pts.x), n, n + pts.numImages(), w.radius());
-    nb = Neighborhood<Dim, Mem>(pts.x, list);
-  }
-};
+template <int Dim> using Points = IsphPerf::PeriodicPoints<Dim>;
 
 /// max |a - b| / max |a| over the weights z of two fits.
 template <class Z> double relativeDifference(const Z& a, const Z& b) {
@@ -67,23 +50,8 @@ template <int Dim, int Order> void compare(Points<Dim>& P, int repeats) {
   const double t_unb = IsphPerf::timeIt(repeats, [&] { bad += IsphPerf::computeMlsFitBatched<Algo::LU::Unblocked>(space, P.nb, P.w, unb, store); }).median;
   const double t_blk = IsphPerf::timeIt(repeats, [&] { bad += IsphPerf::computeMlsFitBatched<Algo::LU::Blocked>(space, P.nb, P.w, blk, store); }).median;
   const double t_spl = IsphPerf::timeIt(repeats, [&] { bad += IsphPerf::computeMlsFitSplit(space, P.nb, P.w, spl, store); }).median;
-  // the moments alone (the part the two share), by a fit whose solve is a no-op: the batched
-  // moments kernel, timed on its own
-  const double t_mom = IsphPerf::timeIt(repeats, [&] {
-                         const auto M = store.M;
-                         const auto nb = P.nb;
-                         const auto w = P.w;
-                         const auto ops = reg;
-                         Kokkos::parallel_for(
-                             "Isph::MlsSolve::moments", Kokkos::RangePolicy<Space>(0, P.n), KOKKOS_LAMBDA(int i) {
-                               constexpr int Q = MlsOperators<Dim, Order, Mem>::Q;
-                               double m[Q][Q];
-                               Detail::mlsMoments<Dim, Order, Mem>(nb, w, ops, i, m);
-                               for (int a = 0; a < Q; ++a)
-                                 for (int b = 0; b <= a; ++b) M(i, a, b) = m[a][b];
-                             });
-                         Kokkos::fence();
-                       }).median;
+  // the moments alone (the part every variant has), into the batched storage
+  const double t_mom = IsphPerf::timeIt(repeats, [&] { IsphPerf::Detail::momentsIntoView(space, P.nb, P.w, reg, store.M, false); }).median;
   constexpr int Q = MlsOperators<Dim, Order, Mem>::Q;
   const double per = 1e9 / P.n;
   std::printf(
