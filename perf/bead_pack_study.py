@@ -81,14 +81,14 @@ elif len(rows) == 2:
 
 # prediction of the published resolutions from the finest run's per-particle figures
 fin = max(rows, key=lambda r: r["d_over_dx"])
-per_step_us = fin["wall_s"] / (fin["particles"] * fin["steps"]) * 1e6
+per_step_us = fin["wall_s"] * args.np / (fin["particles"] * fin["steps"]) * 1e6  # core-microseconds (wall time x ranks)
 for dx_um in (40.0, 20.0):
     n = fin["particles"] * (fin["d_over_dx"] * dx_um * 1e-6 / 5e-4) ** -3
     if args.slab != "full":
         n *= 14.8 / ((float(args.slab.split(",")[1]) - float(args.slab.split(",")[0])) * 1e3 + 2 * float(args.reservoir) * 1e3)
     print(f"predicted at {dx_um:.0f} um (whole pack, 1 mm reservoirs): {n / 1e6:.0f} M particles, {n * fin['bytes_per_particle'] / 2**30:.0f} GiB, "
-          f"{n * per_step_us * 1e-6 * fin['steps'] / 3600:.0f} core-hours for {fin['steps']} steps at {per_step_us:.0f} us/particle-step "
-          f"(one-core figure; published ISPH: 0.17 h x 960 cores at 40 um = 163 core-hours, 0.21 h x 7680 at 20 um = 1613)")
+          f"{n * per_step_us * 1e-6 * fin['steps'] / 3600:.0f} core-hours for {fin['steps']} steps at {per_step_us:.0f} core-us/particle-step "
+          f"(wall time x {args.np} ranks; published ISPH: 0.17 h x 960 cores at 40 um = 163 core-hours, 0.21 h x 7680 at 20 um = 1613)")
 
 try:
     import matplotlib
