@@ -11,7 +11,9 @@ function(isph_kernel_benchmark name)
 endfunction()
 isph_kernel_benchmark(kernels_throughput)
 isph_kernel_benchmark(mls_cost)
-isph_kernel_benchmark(mls_solve)
+if(NOT ISPH_KERNELS_ONLY)  # KokkosBatched comes with Trilinos' Kokkos Kernels, not with a standalone Kokkos
+  isph_kernel_benchmark(mls_solve)
+endif()
 
 # Kokkos Tools library: kernel times and allocations by label (KOKKOS_PROFILE_LIBRARY=...)
 add_library(isph_kokkos_profile MODULE kokkos_profile.cpp)
