@@ -19,6 +19,7 @@
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
 #include <string>
+#include <vector>
 #include <type_traits>
 
 namespace Isph::Trilinos {
@@ -53,6 +54,30 @@ inline void copyOut(const mv_t& from, const ColumnsView& to) {
       "Isph::LinearSystems::copyOut", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
         for (int c = 0; c < m; ++c) to(i, c) = v(i, c);
       });
+}
+
+/// What a Trilinos exception's text says went wrong: its last lines, joined, back to a
+/// parameter-list dump ("{", "}" or quoted lines) or about 200 characters, without Teuchos'
+/// "file:line:" and "Throw number = N" lines (a text may end with them).
+inline std::string exceptionSummary(const std::string& what) {
+  std::vector<std::string> lines(1);
+  for (const char c : what) {
+    if (c == '\n')
+      lines.emplace_back();
+    else
+      lines.back().push_back(c);
+  }
+  std::string out;
+  for (auto l = lines.rbegin(); l != lines.rend() && out.size() < 200; ++l) {
+    const auto first = l->find_first_not_of(' ');
+    if (first == std::string::npos) continue;
+    const std::string line = l->substr(first);
+    const bool where = line.back() == ':' && (line.find(".hpp:") != std::string::npos || line.find(".cpp:") != std::string::npos);
+    if (where || line.rfind("Throw number", 0) == 0) continue;
+    if (line[0] == '"' || line[0] == '{' || line[0] == '}') break;
+    out = out.empty() ? line : line + " / " + out;
+  }
+  return out.size() > 400 ? out.substr(out.size() - 400) : out;
 }
 
 struct System {
@@ -103,9 +128,7 @@ struct System {
     } catch (const std::exception& e) {
       SolveStats s;
       s.converged = false;
-      std::string what = e.what();
-      const auto last = what.find_last_of('\n', what.find_last_not_of("\n "));
-      s.message = what.substr(last == std::string::npos ? 0 : last + 1, 300);
+      s.message = exceptionSummary(e.what());
       M = Teuchos::null;  // rebuilt at the next solve
       problem = Teuchos::null;
       return s;

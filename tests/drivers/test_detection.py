@@ -17,6 +17,9 @@ cases = [
     (["solver.poisson.Belos.Convergence Tolerance=1e-16"], "Belos: loss of accuracy, the true residual |b - A x| / |b| is"),
     (["solver.helmholtz.Belos.Maximum Iterations=1", "time.dt=0.5"], "phase Helmholtz: Helmholtz solve did not converge"),
     (["checks.neighbor_factor=1.001"], "phase neighbors: a particle has"),
+    # a MueLu value of the wrong type, rejected at MueLu's first setup: the failure keeps MueLu's
+    # sentence (its text ends with Teuchos' "Throw number" line, which was all the report said)
+    (["solver.poisson.MueLu.aggregation: drop tol=0"], 'Poisson solve failed: Error, the parameter {name="aggregation: drop tol",type="int"'),
 ]
 for sets, message in cases:
     code, rep, err = run(isph, deck, base + sets)
