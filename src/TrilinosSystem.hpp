@@ -58,7 +58,8 @@ inline void copyOut(const mv_t& from, const ColumnsView& to) {
 
 /// What a Trilinos exception's text says went wrong: its last lines, joined, back to a
 /// parameter-list dump ("{", "}" or quoted lines) or about 200 characters, without Teuchos'
-/// "file:line:" and "Throw number = N" lines (a text may end with them).
+/// "file:line:" and "Throw number = N" lines (a text may end with them); a text of nothing else
+/// as it is.
 inline std::string exceptionSummary(const std::string& what) {
   std::vector<std::string> lines(1);
   for (const char c : what) {
@@ -77,6 +78,7 @@ inline std::string exceptionSummary(const std::string& what) {
     if (line[0] == '"' || line[0] == '{' || line[0] == '}') break;
     out = out.empty() ? line : line + " / " + out;
   }
+  if (out.empty()) out = what;  // nothing but locations and numbers: the text as it is
   return out.size() > 400 ? out.substr(out.size() - 400) : out;
 }
 
