@@ -32,6 +32,14 @@ template <int Dim, int Order, class MemSpace> struct MlsOperators {
     Basis::evaluate(y, p);
     return w.value(rn);
   }
+  /// t_o: output o's values on the basis at y = 0 (what z_o = M_i^{-1} t_o solves for).
+  KOKKOS_INLINE_FUNCTION void target(int o, double (&t)[Q]) const {
+    for (int q = 0; q < Q; ++q) t[q] = 0.0;
+    if (o < Dim)
+      t[Basis::linear(o)] = inv_eps;  // d/dx_d of y_d = (x - x_i)_d / eps at y = 0
+    else if (Order >= 2)              // the Laplacian needs the quadratics (order 1: zero weights)
+      for (int d = 0; d < Dim; ++d) t[Basis::square(d)] = 2.0 * inv_eps * inv_eps;
+  }
   /// Weight of the pair in output o: W_ij p_j . z_o(i).
   KOKKOS_INLINE_FUNCTION double weight(int i, int o, double wij, const double (&p)[Q]) const {
     double s = 0.0;
@@ -79,10 +87,8 @@ MlsFitFailure computeMlsFit(const ExecSpace& space, const Neighborhood<Dim, type
                             const MlsOperators<Dim, Order, typename ExecSpace::memory_space>& ops) {
   using Mem = typename ExecSpace::memory_space;
   using Ops = MlsOperators<Dim, Order, Mem>;
-  using Basis = typename Ops::Basis;
   constexpr int Q = Ops::Q;
   const auto z = ops.z;
-  const double inv_eps = ops.inv_eps;
   using Loc = Kokkos::MinLoc<int, int>;
   typename Loc::value_type first;  // the first singular row (val) and its neighbours (loc)
   Kokkos::parallel_reduce(
@@ -92,11 +98,8 @@ MlsFitFailure computeMlsFit(const ExecSpace& space, const Neighborhood<Dim, type
         const int count = Detail::mlsMoments<Dim, Order, Mem>(nb, w, ops, i, M);
         const bool ok = choleskyFactor<Q>(M, 1e-12);
         for (int o = 0; o < Ops::outputs; ++o) {
-          double t[Q] = {};
-          if (o < Dim)
-            t[Basis::linear(o)] = inv_eps;  // d/dx_d of y_d = (x - x_i)_d / eps at y = 0
-          else if (Order >= 2)              // the Laplacian needs the quadratics (order 1: zero weights)
-            for (int d = 0; d < Dim; ++d) t[Basis::square(d)] = 2.0 * inv_eps * inv_eps;
+          double t[Q];
+          ops.target(o, t);
           if (ok) choleskySolve<Q>(M, t);
           for (int q = 0; q < Q; ++q) z(i, o, q) = ok ? t[q] : 0.0;
         }

@@ -47,11 +47,16 @@ template <int Dim, int Order> void compare(Points<Dim>& P, int repeats) {
   IsphPerf::BatchedMlsStorage<Dim, Order, Mem> store(P.n);
   int bad = 0;
   const double t_reg = IsphPerf::timeIt(repeats, [&] { bad += computeMlsFit(space, P.nb, P.w, reg) ? 1 : 0; }).median;
-  const double t_unb = IsphPerf::timeIt(repeats, [&] { bad += IsphPerf::computeMlsFitBatched<Algo::LU::Unblocked>(space, P.nb, P.w, unb, store); }).median;
-  const double t_blk = IsphPerf::timeIt(repeats, [&] { bad += IsphPerf::computeMlsFitBatched<Algo::LU::Blocked>(space, P.nb, P.w, blk, store); }).median;
-  const double t_spl = IsphPerf::timeIt(repeats, [&] { bad += IsphPerf::computeMlsFitSplit(space, P.nb, P.w, spl, store); }).median;
+  const double t_unb = IsphPerf::timeIt(repeats, [&] {
+                         bad += IsphPerf::computeMlsFitInTwoKernels<IsphPerf::BatchedLU<Algo::LU::Unblocked>>(space, P.nb, P.w, unb, store);
+                       }).median;
+  const double t_blk = IsphPerf::timeIt(repeats, [&] {
+                         bad += IsphPerf::computeMlsFitInTwoKernels<IsphPerf::BatchedLU<Algo::LU::Blocked>>(space, P.nb, P.w, blk, store);
+                       }).median;
+  const double t_spl =
+      IsphPerf::timeIt(repeats, [&] { bad += IsphPerf::computeMlsFitInTwoKernels<IsphPerf::RegisterCholesky>(space, P.nb, P.w, spl, store); }).median;
   // the moments alone (the part every variant has), into the batched storage
-  const double t_mom = IsphPerf::timeIt(repeats, [&] { IsphPerf::Detail::momentsIntoView(space, P.nb, P.w, reg, store.M, false); }).median;
+  const double t_mom = IsphPerf::timeIt(repeats, [&] { IsphPerf::momentsIntoView(space, P.nb, P.w, reg, store.M, false); }).median;
   constexpr int Q = MlsOperators<Dim, Order, Mem>::Q;
   const double per = 1e9 / P.n;
   std::printf(
