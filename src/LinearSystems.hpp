@@ -47,6 +47,12 @@ const Choices<PreconditionerReuse>& preconditionerReuses();
 /// system `name`; throws std::invalid_argument naming the key `solver.NAME....` and its options.
 SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterList& p);
 
+/// p's `key` if it holds a T, else `fallback`, without writing the fallback into p (as
+/// ParameterList::get with a default does, which would hand MueLu keys the deck never set).
+template <class T> T parameterOr(const Teuchos::ParameterList& p, const std::string& key, const T& fallback) {
+  return p.isType<T>(key) ? p.get<T>(key) : fallback;
+}
+
 /// MueLu settings that put the coarsest level onto one rank (repartitioning with a
 /// subcommunicator), where KLU2 solves it exactly at any rank count; the decks' default.
 void setCoarsestOnOneRank(Teuchos::ParameterList& muelu);

@@ -65,9 +65,9 @@ SystemSettings systemSettings(const std::string& name, const Teuchos::ParameterL
       throw std::invalid_argument(key + ": > 1 needs preconditioner.reuse refresh and preconditioner.filter > 0 (the hierarchy applied between refreshes "
                                         "keeps the filtered matrix it was built on; the full matrix's storage is refilled every step)");
   }
-  if (s.type == PreconditionerType::Amg && s.muelu.get<bool>("repartition: enable", false) &&
-      s.muelu.get<std::string>("coarse: type", "") == "KLU2") {  // the coarsest level on one rank (setCoarsestOnOneRank)
-    const int coarse = s.muelu.get<int>("coarse: max size", 2000), per_rank = s.muelu.get<int>("repartition: min rows per proc", 800);
+  if (s.type == PreconditionerType::Amg && parameterOr(s.muelu, "repartition: enable", false) &&
+      parameterOr<std::string>(s.muelu, "coarse: type", "") == "KLU2") {  // the coarsest level on one rank (setCoarsestOnOneRank)
+    const int coarse = parameterOr(s.muelu, "coarse: max size", 2000), per_rank = parameterOr(s.muelu, "repartition: min rows per proc", 800);
     if (coarse >= per_rank)
       throw std::invalid_argument("solver." + name + ".MueLu.coarse: max size is " + std::to_string(coarse) +
                                   ": with KLU2 and repartitioning it must be below repartition: min rows per proc (" + std::to_string(per_rank) +

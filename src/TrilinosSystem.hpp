@@ -191,8 +191,8 @@ struct System {
   /// than one rank and repartitioning on, one coarsening, whose level goes onto one rank.
   void coarsenBeyondTheFineLevel(Teuchos::ParameterList& ml) const {
     const auto rows = static_cast<long long>(A->getGlobalNumRows());
-    if (A->getComm()->getSize() > 1 && ml.get<bool>("repartition: enable", false) && ml.get<std::string>("coarse: type", "") == "KLU2" &&
-        ml.get<int>("max levels", 10) > 1 && rows <= ml.get<int>("coarse: max size", 2000))
+    if (A->getComm()->getSize() > 1 && parameterOr(ml, "repartition: enable", false) && parameterOr<std::string>(ml, "coarse: type", "") == "KLU2" &&
+        parameterOr(ml, "max levels", 10) > 1 && rows <= parameterOr(ml, "coarse: max size", 2000))
       ml.set("coarse: max size", static_cast<int>(rows > 2 ? rows / 2 : 1));
   }
 
