@@ -14,6 +14,8 @@ add_executable(isph
   flows/OpenChannel.cpp
   flows/BeadPack.cpp
   flows/Cavity.cpp
-  flows/CylinderArray.cpp)
+  flows/CylinderArray.cpp
+  electrokinetic/DoubleLayer.cpp
+  electrokinetic/EofChannel.cpp)
 target_include_directories(isph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(isph PRIVATE isph_core)

@@ -140,6 +140,14 @@ void readDiscretizationKeys(const Teuchos::ParameterList& d, FlowSettings& s) {
 
 }  // namespace
 
+Teuchos::ParameterList systemSolverDefaults(const std::string& solver, int krylov_blocks) {
+  return solverDefaults(solver, krylov_blocks);
+}
+
+void readWallSettings(const Teuchos::ParameterList& walls, FlowSettings& s) {
+  readWallKeys(walls, s);
+}
+
 const Choices<KernelType>& kernelTypes() {
   static const Choices<KernelType> c{{"wendland_c2", KernelType::WendlandC2}, {"wendland_c4", KernelType::WendlandC4}};
   return c;

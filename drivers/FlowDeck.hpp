@@ -60,6 +60,11 @@ const Choices<KernelType>& kernelTypes();
 void flowParameters(Teuchos::ParameterList& p, double viscosity, double time_end, int resolution, const std::string& resolution_doc);
 /// The walls' keys (walled scenes).
 void wallParameters(Teuchos::ParameterList& p);
+/// One implicit system's keys with the decks' defaults: solver, preconditioner (reuse, filter,
+/// refresh_every), Belos and MueLu (the coarsest level on one rank).
+Teuchos::ParameterList systemSolverDefaults(const std::string& solver, int krylov_blocks);
+/// The walls' keys (walls.distance, .robin, .min_distance) into s, checked.
+void readWallSettings(const Teuchos::ParameterList& walls, FlowSettings& s);
 /// The benchmark section's keys (bench_3d).
 void benchmarkParameters(Teuchos::ParameterList& p);
 

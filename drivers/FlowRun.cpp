@@ -6,6 +6,7 @@
 #include "FlowReport.hpp"
 #include "ReportFiles.hpp"
 #include <src/Checkpoint.hpp>
+#include <src/ElectrokineticForce.hpp>
 #include <src/ParticleOutput.hpp>
 #include <src/MemoryUse.hpp>
 #include <src/ProjectionSolver.hpp>
@@ -223,9 +224,10 @@ template <class Solver> BenchmarkFigures benchmarkFigures(Solver& solver, const 
 
 /// The report: the summary, the case's error section, the benchmark section; published by
 /// rank 0. Returns the exit code.
-template <int Dim, class Solver>
+template <int Dim, class Solver, class Physics>
 int reportRun(MPI_Comm comm, const std::string& scene, const FlowSettings& s, const Teuchos::ParameterList& deck, const RunOptions& options, FlowCase<Dim>& c,
-              Solver& solver, const PhaseTimer& timer, const EnergyWatch& energy, const RunRecord<Dim>& record, const StepPlan& plan, const RunTimes& times) {
+              Solver& solver, const PhaseTimer& timer, const EnergyWatch& energy, const RunRecord<Dim>& record, const StepPlan& plan, const RunTimes& times,
+              const Physics* physics) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   const FlowErrors err = c.reference->errors(comm, solver.particles(), solver.time());
@@ -242,6 +244,7 @@ int reportRun(MPI_Comm comm, const std::string& scene, const FlowSettings& s, co
   c.geometry->report(e);
   c.reference->report(e, comm, solver.particles(), solver.time());
   reportBody(r, sum, !s.benchmark);
+  if (physics) physics->report(r["electrokinetics"], comm);
   if (record.restarts > 0) {
     r["restart"]["from_step"] = record.restarted_from;
     r["restart"]["restarts"] = record.restarts;
@@ -286,8 +289,10 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
   Particles<Dim> P = startingParticles(comm, options, plan, c, restart, ke_restart);
   const Kernel w(s.h_over_dx * dx);
   const Teuchos::ParameterList helmholtz = helmholtzParameters(deck, s, plan.dt, w.h);
+  std::unique_ptr<StepPhysics<Dim, Kernel>> physics;
+  if (c.electrokinetics) physics = std::make_unique<ElectrokineticForce<Dim, Kernel>>(comm, *c.electrokinetics);
   ProjectionSolver<Dim, Kernel> solver(comm, c.geometry->box(), w, projectionSettings(s, c, plan.dt, dx), helmholtz, deck.sublist("solver").sublist("poisson"),
-                                       std::move(P), timer, restart);
+                                       std::move(P), timer, restart, physics.get());
   std::unique_ptr<ParticleOutput<Dim>> output;
   if (s.output_every > 0) output = std::make_unique<ParticleOutput<Dim>>(comm, options.output_dir);
   const double ke_now = fluidHealth(comm, solver.particles()).first;
@@ -337,7 +342,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
     if (!options.output_dir.empty()) writeCheckpoint<Dim>(comm, options.output_dir + "/last_good.h5", solver, plan.dt, ke_initial, record);
   }
   return reportRun(comm, scene, s, deck, options, c, solver, timer, energy, record, plan,
-                   {t_start, loop_s, timed_s, warmup_s, memory_estimate, memory_baseline});
+                   {t_start, loop_s, timed_s, warmup_s, memory_estimate, memory_baseline}, physics.get());
 }
 
 }  // namespace

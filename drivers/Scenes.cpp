@@ -15,6 +15,9 @@ std::unique_ptr<Scene> makeCylinderArrayScene();
 std::unique_ptr<Scene> makeDuctScene();
 std::unique_ptr<Scene> makeOpenChannelScene();
 std::unique_ptr<Scene> makeBeadPackScene();
+std::unique_ptr<Scene> makeDoubleLayerScene();
+std::unique_ptr<Scene> makeEofChannelScene();
+std::unique_ptr<Scene> makeEofPatternedScene();
 
 const std::map<std::string, SceneFactory>& sceneRegistry() {
   static const std::map<std::string, SceneFactory> registry{
@@ -30,6 +33,9 @@ const std::map<std::string, SceneFactory>& sceneRegistry() {
       {"duct_3d", makeDuctScene},
       {"open_channel_2d", makeOpenChannelScene},
       {"bead_pack_3d", makeBeadPackScene},
+      {"pb_wall_1d", makeDoubleLayerScene},
+      {"eof_channel_2d", makeEofChannelScene},
+      {"eof_patterned_2d", makeEofPatternedScene},
   };
   return registry;
 }

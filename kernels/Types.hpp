@@ -33,6 +33,12 @@ KOKKOS_INLINE_FUNCTION double abs(double x) {
 KOKKOS_INLINE_FUNCTION double max(double a, double b) {
   return Kokkos::Experimental::fmax(a, b);
 }
+KOKKOS_INLINE_FUNCTION double sinh(double x) {
+  return Kokkos::Experimental::sinh(x);
+}
+KOKKOS_INLINE_FUNCTION double cosh(double x) {
+  return Kokkos::Experimental::cosh(x);
+}
 }  // namespace Math
 
 /// Dim x Dim symmetric tensors have this many independent entries (3 in 2D, 6 in 3D).

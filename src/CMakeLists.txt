@@ -18,6 +18,7 @@ add_library(isph_core
   Hdf5Rows.cpp
   VoxelImage.cpp
   LinearSystems.cpp
+  ScalarSystem.cpp
   SystemSettings.cpp
   ParticleOutput.cpp
   Partitioner.cpp)

@@ -12,8 +12,7 @@ using namespace Trilinos;
 struct LinearSystems::Impl {
   MPI_Comm comm;
   Teuchos::RCP<const Teuchos::Comm<int>> tcomm;
-  Teuchos::RCP<const map_t> row_map, col_map;
-  Teuchos::RCP<const import_t> importer;
+  Maps maps;
   Teuchos::RCP<const graph_t> graph;
   Teuchos::RCP<mv_t> coordinates;
   MatrixPattern pattern;
@@ -54,25 +53,15 @@ void LinearSystems::setColumns(const MatrixColumns& columns, const ColumnsView& 
   release();
   Impl& I = *impl_;
   null_space_ = null_space;
-  const auto INV = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
-  const int n = columns.n_rows;
-  Kokkos::View<const GO*, map_t::device_type> owned(columns.column_gids.data(), n);
-  Kokkos::View<const GO*, map_t::device_type> cols(columns.column_gids.data(), n + columns.n_remote);
-  I.row_map = Teuchos::rcp(new map_t(INV, owned, 0, I.tcomm));
-  I.col_map = Teuchos::rcp(new map_t(INV, cols, 0, I.tcomm));
-  // the halo knows every ghost's owner: the Import needs no directory lookup
-  auto owners = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), columns.remote_owner);
-  Teuchos::Array<int> remote_pids(owners.data(), owners.data() + columns.n_remote);
-  I.importer = Teuchos::rcp(new import_t(I.row_map, I.col_map, remote_pids));
-  I.coordinates = Teuchos::rcp(new mv_t(I.row_map, coordinates.extent(1), false));
+  I.maps = makeMaps(columns, I.tcomm);
+  I.coordinates = Teuchos::rcp(new mv_t(I.maps.row, coordinates.extent(1), false));
   copyIn(coordinates, *I.coordinates);
 }
 
 void LinearSystems::setPattern(const MatrixPattern& pattern) {
   Impl& I = *impl_;
   I.pattern = pattern;
-  graph_t::local_graph_device_type local(pattern.entries, pattern.row_map);
-  I.graph = Teuchos::rcp(new graph_t(local, I.row_map, I.col_map, I.row_map, I.row_map, I.importer, Teuchos::null));
+  I.graph = makeGraph(pattern, I.maps);
   using values_t = matrix_t::local_matrix_device_type::values_type;
   const size_t nnz = pattern.entries.extent(0);
   const bool shared = I.in_turn && !holdsPattern();

@@ -26,6 +26,7 @@
 #include "StepChecks.hpp"
 #include "WeightedMean.hpp"
 #include "StepMode.hpp"
+#include "StepPhysics.hpp"
 #include "StepWork.hpp"
 #include <kernels/FieldCopy.hpp>
 #include <kernels/HelmholtzRhs.hpp>
@@ -44,10 +45,11 @@ namespace Isph {
 template <int Dim, class Kernel> class ProjectionSolver {
 public:
   ProjectionSolver(MPI_Comm comm, const Box<Dim>& box, const Kernel& w, const ProjectionSettings& s, const Teuchos::ParameterList& helmholtz,
-                   const Teuchos::ParameterList& poisson, Particles<Dim> particles, PhaseTimer& timer, const RestartPoint& restart = {})
+                   const Teuchos::ParameterList& poisson, Particles<Dim> particles, PhaseTimer& timer, const RestartPoint& restart = {},
+                   StepPhysics<Dim, Kernel>* physics = nullptr)
       : comm_(comm), box_(box), s_(s), mode_(stepMode(particles.hasWalls(), s.motion, s.theta)), P_(std::move(particles)),
         disc_(comm, box, w, s.skin, s.mls_order), sys_(comm, helmholtz, poisson, mode_.implicitViscous(), true), partitioner_(comm), timer_(timer),
-        motion_(comm, s_, mode_, P_, disc_, w_), time_(restart.time), steps_(restart.step) {
+        motion_(comm, s_, mode_, P_, disc_, w_), physics_(physics), time_(restart.time), steps_(restart.step) {
     MPI_Comm_rank(comm, &rank_);
     MPI_Comm_size(comm, &ranks_);
     if (const std::string why = unsupported(mode_); !why.empty()) throw std::invalid_argument(why);
@@ -98,6 +100,12 @@ public:
       auto t = timer_.time("walls");
       wallRows(geometry_moved);
     }
+    // 2c. a physics piece on the moved geometry (electrokinetics: the double layer's potential)
+    if (physics_ && geometry_moved) {
+      auto t = timer_.time("electrokinetics");
+      fail("electrokinetics", physics_->geometry(disc_, P_, pattern_));
+    }
+    if (failed()) return;
     geometry_current_ = true;
     // 3. Helmholtz predictor: (I - theta dt nu L) u* = (I + (1 - theta) dt nu L) u^n - dt/rho grad p^n
     {
@@ -218,6 +226,7 @@ private:
       ns.pin_row = localIndexOf(ExecSpace(), n, P_.gid, GO(0));
     }
     sys_.setColumns(disc_.columns(), w_.coords, ns);
+    if (physics_) physics_->rebuilt(disc_, P_);
     check_neighbors_ = true;
     motion_.rebuilt();
     geometry_current_ = false;
@@ -279,6 +288,7 @@ private:
     for (int d = 0; d < 3; ++d) terms.g[d] = s_.body_force[d];
     if (terms.r > 0.0) sys_.applyHelmholtz(w_.un, w_.au);
     helmholtzRhs(ExecSpace(), n, disc_.numFluid(), terms, w_.un, w_.au, cpoints(w_.grad), cpoints(w_.known), w_.rhs);
+    if (physics_) physics_->addForce(disc_.numFluid(), dt, s_.density, w_.rhs);  // its body force (electro-osmosis: the field on the layer's charge)
     record(sys_.solveHelmholtz(w_.rhs, w_.ustar_cols), counts_.helmholtz, "Helmholtz");
   }
 
@@ -360,6 +370,7 @@ private:
   PhaseTimer& timer_;
   StepWork<Dim> w_;
   ParticleMotion<Dim, Kernel> motion_;  ///< to the midpoint, advection, shifting (references P_, disc_, w_)
+  StepPhysics<Dim, Kernel>* physics_;   ///< a physics piece besides Navier-Stokes, or none (not owned)
   MatrixPattern pattern_;
   ScalarView<MemSpace> rows_;  ///< the Laplacian's rows (velocity rows with walls): w_.rows, or the matrices' storage
   double time_ = 0.0, divergence_ = std::numeric_limits<double>::quiet_NaN(), max_speed_ = 0.0, skin_ = 0.0;

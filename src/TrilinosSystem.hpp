@@ -82,6 +82,31 @@ inline std::string exceptionSummary(const std::string& what) {
   return out.size() > 400 ? out.substr(out.size() - 400) : out;
 }
 
+/// The row and column maps and the Import of a rebuild's columns (the halo knows every ghost's
+/// owner: no directory lookup).
+struct Maps {
+  Teuchos::RCP<const map_t> row, col;
+  Teuchos::RCP<const import_t> importer;
+};
+inline Maps makeMaps(const MatrixColumns& columns, const Teuchos::RCP<const Teuchos::Comm<int>>& comm) {
+  const auto INV = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  const int n = columns.n_rows;
+  Kokkos::View<const GO*, map_t::device_type> owned(columns.column_gids.data(), n);
+  Kokkos::View<const GO*, map_t::device_type> cols(columns.column_gids.data(), n + columns.n_remote);
+  Maps m;
+  m.row = Teuchos::rcp(new map_t(INV, owned, 0, comm));
+  m.col = Teuchos::rcp(new map_t(INV, cols, 0, comm));
+  auto owners = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), columns.remote_owner);
+  Teuchos::Array<int> remote_pids(owners.data(), owners.data() + columns.n_remote);
+  m.importer = Teuchos::rcp(new import_t(m.row, m.col, remote_pids));
+  return m;
+}
+/// The graph of a pattern on those maps, wrapping its Views.
+inline Teuchos::RCP<const graph_t> makeGraph(const MatrixPattern& pattern, const Maps& m) {
+  graph_t::local_graph_device_type local(pattern.entries, pattern.row_map);
+  return Teuchos::rcp(new graph_t(local, m.row, m.col, m.row, m.row, m.importer, Teuchos::null));
+}
+
 struct System {
   std::string name;
   SystemSettings settings;

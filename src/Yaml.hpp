@@ -33,6 +33,16 @@ public:
     std::snprintf(b, sizeof b, "%.12g", v);
     return scalar(b);
   }
+  /// A flow-style list of numbers: [1.5, 2e-10].
+  YamlNode& operator=(const std::vector<double>& items) {
+    std::string s = "[";
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      YamlNode one;
+      one = items[k];
+      s += (k ? ", " : "") + one.value_;
+    }
+    return scalar(s + "]");
+  }
   /// A flow-style list of strings: [a, b, c].
   YamlNode& list(const std::vector<std::string>& items) {
     std::string s = "[";

@@ -61,3 +61,7 @@ add_test(NAME driver.bead_pack
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bead_pack.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes/bead_pack_3d.yaml
                  ${ISPH_BEADPACK_FILE})
 set_tests_properties(driver.bead_pack PROPERTIES LABELS "driver;walls;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900 SKIP_RETURN_CODE 77)
+# electrokinetics: the double layer's Poisson-Boltzmann Newton solve against Gouy-Chapman, and electro-osmotic flow
+add_test(NAME driver.electrokinetics
+         COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_electrokinetics.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes)
+set_tests_properties(driver.electrokinetics PROPERTIES LABELS "driver;walls;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900)

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Walls: the mirror is exact for profiles linear in the wall distance (no-slip and Robin), on a
 // lattice channel periodic in x with wall layers below y = 0 and above y = 1; the pressure's
-// Neumann rows keep constants; the Holmes distance of the first layer is close to dx/2.
+// Neumann rows keep constants; the Holmes distance of the first layer is close to dx/2; a
+// scalar's Dirichlet and Neumann walls are exact for linear profiles, and the Poisson-Boltzmann
+// Newton system is what it says at one.
 #include "Spaces.hpp"
 #include <kernels/CorrectedLaplacian.hpp>
 #include <kernels/GradientCorrection.hpp>
@@ -9,6 +11,8 @@
 #include <kernels/MirroredVelocityGradient.hpp>
 #include <kernels/NeighborList.hpp>
 #include <kernels/ParticleShift.hpp>
+#include <kernels/PoissonBoltzmann.hpp>
+#include <kernels/ScalarWallRows.hpp>
 #include <kernels/Volume.hpp>
 #include <kernels/WallDistance.hpp>
 #include <kernels/WallRows.hpp>
@@ -262,4 +266,90 @@ TYPED_TEST(WallTest, ShiftingAlongWallsHasNoNormalComponentAndIsUnchangedAwayFro
   EXPECT_GT(near, 0);
   EXPECT_GT(far, 0);
   EXPECT_GT(pushed, 0) << "the plain shift has a normal component near the walls, which the wall-aware one removes";
+}
+
+namespace {
+
+/// f = a + y through the channel; the walls' values for its Dirichlet (f at the wall) or Neumann
+/// (df/dn into the fluid) condition; returns max |sum_k a_k f_k + known| over the fluid rows
+/// (exact: the mirror reproduces linear profiles, the corrected Laplacian of one vanishes) and
+/// checks that no folded row keeps a wall column.
+template <class Space> double scalarFoldResidual(ScalarWall condition, double a) {
+  using Mem = typename Space::memory_space;
+  const bool dirichlet = condition == ScalarWall::Dirichlet;
+  Channel<Space> c(16, a, dirichlet ? a : 1.0, -1.0, dirichlet ? a + 1.0 : -1.0, -1.0);
+  Space space;
+  const WallMirror mirror{0.25 * c.dx, true};
+  ScalarView<Mem> f("Isph::Test::f", c.total), rows("Isph::Test::rows", c.list.numPairs()), known("Isph::Test::known", c.n_fluid);
+  const auto u = c.u;
+  Kokkos::parallel_for(
+      "Isph::Test::component", Kokkos::RangePolicy<Space>(0, c.total), KOKKOS_LAMBDA(int k) { f(k) = u(k, 0); });
+  laplacianCoefficients(space, c.nb, c.w, ConstScalarView<Mem>(c.volume), ConstTensorView<2, Mem>(c.G), ConstTensorView<2, Mem>(c.L), rows);
+  foldScalarWalls(space, c.nb, c.n_fluid, mirror, condition, Kokkos::View<const int*, Mem>(c.kind), ConstScalarView<Mem>(c.depth),
+                  ConstPointView<2, Mem>(c.normal), ConstScalarView<Mem>(f), rows, known);
+  auto hr = IsphTest::toHost(rows);
+  auto hk = IsphTest::toHost(known);
+  auto hf = IsphTest::toHost(f);
+  auto off = IsphTest::toHost(c.list.offset);
+  auto idx = IsphTest::toHost(c.list.index);
+  auto kind = IsphTest::toHost(c.kind);
+  double worst = 0.0;
+  for (int i = 0; i < c.n_fluid; ++i) {
+    double lap = hk(i);
+    for (size_t k = off(i); k < off(i + 1); ++k) {
+      if (kind(idx(k)) != 0 && hr(k) != 0.0) ADD_FAILURE() << "a folded row keeps a wall column";
+      lap += hr(k) * (kind(idx(k)) == 0 ? hf(idx(k)) : 0.0);
+    }
+    worst = std::max(worst, std::abs(lap));
+  }
+  return worst;
+}
+
+}  // namespace
+
+TYPED_TEST(WallTest, ScalarWallFoldIsExactForLinearProfiles) {
+  EXPECT_LT(scalarFoldResidual<TypeParam>(ScalarWall::Dirichlet, 0.7), 1e-7) << "Dirichlet: f = 0.7 at y = 0, 1.7 at y = 1 (coefficients ~ 256)";
+  EXPECT_LT(scalarFoldResidual<TypeParam>(ScalarWall::Neumann, 0.7), 1e-7) << "Neumann: df/dn = 1 into the fluid at both walls";
+}
+
+TYPED_TEST(WallTest, PoissonBoltzmannNewtonSystemAtAnExactLinearProfile) {
+  using Mem = typename TypeParam::memory_space;
+  Channel<TypeParam> c(16, 0.2, 0.2, -1.0, 1.2, -1.0);  // psi = 0.2 + y, Dirichlet walls: lap psi = 0 exactly
+  TypeParam space;
+  const WallMirror mirror{0.25 * c.dx, true};
+  const size_t nnz = c.list.numPairs();
+  ScalarView<Mem> psi("Isph::Test::psi", c.total), rows("Isph::Test::rows", nnz), known("Isph::Test::known", c.n_fluid), values("Isph::Test::J", nnz);
+  MultiColumnView<Mem> F("Isph::Test::F", c.n_fluid, 1);
+  const auto u = c.u;
+  Kokkos::parallel_for(
+      "Isph::Test::psi", Kokkos::RangePolicy<TypeParam>(0, c.total), KOKKOS_LAMBDA(int k) { psi(k) = u(k, 0); });
+  laplacianCoefficients(space, c.nb, c.w, ConstScalarView<Mem>(c.volume), ConstTensorView<2, Mem>(c.G), ConstTensorView<2, Mem>(c.L), rows);
+  foldScalarWalls(space, c.nb, c.n_fluid, mirror, ScalarWall::Dirichlet, Kokkos::View<const int*, Mem>(c.kind), ConstScalarView<Mem>(c.depth),
+                  ConstPointView<2, Mem>(c.normal), ConstScalarView<Mem>(psi), rows, known);
+  auto off = IsphTest::toHost(c.list.offset);
+  auto idx = IsphTest::toHost(c.list.index);
+  Kokkos::View<size_t*, Mem> diag("Isph::Test::diag", c.n_fluid);
+  auto hd = Kokkos::create_mirror_view(diag);
+  for (int i = 0; i < c.n_fluid; ++i)
+    for (size_t k = off(i); k < off(i + 1); ++k)
+      if (idx(k) == i) hd(i) = k;
+  Kokkos::deep_copy(diag, hd);
+  PbModel m;
+  m.kappa2 = 4.0;
+  const double sum = pbNewtonSystem(space, c.nb, c.n_fluid, m, Kokkos::View<const size_t*, Mem>(diag), ConstScalarView<Mem>(rows), ConstScalarView<Mem>(known),
+                                    ConstScalarView<Mem>(psi), values, F);
+  auto hF = IsphTest::toHost(F);
+  auto hv = IsphTest::toHost(values);
+  auto hr = IsphTest::toHost(rows);
+  auto hpsi = IsphTest::toHost(psi);
+  double expected = 0.0, worst_f = 0.0, worst_j = 0.0;
+  for (int i = 0; i < c.n_fluid; ++i) {
+    const double g = 4.0 * std::sinh(hpsi(i));
+    expected += g * g;
+    worst_f = std::max(worst_f, std::abs(hF(i, 0) + g));
+    for (size_t k = off(i); k < off(i + 1); ++k) worst_j = std::max(worst_j, std::abs(hv(k) - (-hr(k) + (idx(k) == i ? 4.0 * std::cosh(hpsi(i)) : 0.0))));
+  }
+  EXPECT_LT(worst_f, 1e-7) << "F = lap psi - kappa^2 sinh psi with lap psi = 0";
+  EXPECT_LT(worst_j, 1e-12) << "J = -a + kappa^2 cosh(psi) on the diagonal";
+  EXPECT_NEAR(sum, expected, 1e-6 * expected) << "the returned sum of F^2";
 }

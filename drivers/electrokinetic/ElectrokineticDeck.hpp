@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \brief The electrokinetics piece's keys (electrokinetics.*, solver.potential), declared with
+/// a scene's defaults and read into settings, checked (DeckError naming the key). Potentials
+/// are in thermal voltages k_B T / z e, lengths in the scene's units.
+#include "../FlowDeck.hpp"
+#include <src/Electrokinetics.hpp>
+#include <cmath>
+#include <string>
+
+namespace Isph {
+
+enum class PbModelKind { Nonlinear, DebyeHuckel };
+inline const Choices<PbModelKind>& pbModels() {
+  static const Choices<PbModelKind> c{{"nonlinear", PbModelKind::Nonlinear}, {"debye_huckel", PbModelKind::DebyeHuckel}};
+  return c;
+}
+
+enum class WallCharge { Zeta, Charge };
+inline const Choices<WallCharge>& wallCharges() {
+  static const Choices<WallCharge> c{{"zeta", WallCharge::Zeta}, {"charge", WallCharge::Charge}};
+  return c;
+}
+
+/// `with_upper`: the scene's upper wall is charged (a channel); else it is the far field, psi = 0.
+inline void electrokineticParameters(Teuchos::ParameterList& p, double debye_length, double zeta_lower, bool with_upper, double zeta_upper = 0.0) {
+  Teuchos::ParameterList& e = p.sublist("electrokinetics");
+  e.set("model", std::string("nonlinear"), "nonlinear (Poisson-Boltzmann, sinh) or debye_huckel (linearised: sinh psi -> psi)");
+  e.set("debye_length", debye_length, "Debye length 1/kappa of the electrolyte (length, > 0)");
+  e.set("walls", std::string("zeta"),
+        "zeta (the walls' potential given: Dirichlet) or charge (their surface charge: Neumann, the potential's normal derivative -sigma / lambda_D)");
+  e.sublist("zeta").set("lower", zeta_lower, "zeta potential of the lower wall (y = 0), in thermal voltages k_B T / z e");
+  if (with_upper) e.sublist("zeta").set("upper", zeta_upper, "zeta potential of the upper wall, in thermal voltages");
+  Teuchos::ParameterList& z = e.sublist("zeta");
+  z.set("pattern", std::string("none"), "none, cosine or square: both walls' zeta varies along x as base + amplitude * cos(2 pi x / wavelength) or its sign");
+  z.set("amplitude", 0.0, "pattern: its amplitude, thermal voltages");
+  z.set("wavelength", 1.0, "pattern: its wavelength along x (length; the periodic length must hold a whole number of them)");
+  z.set("upper_shift", 0.0, "pattern: the upper wall's shifted by this many wavelengths (0.5: opposite the lower's)");
+  e.sublist("charge").set("lower", 0.0,
+                          "walls: charge: surface charge sigma of the lower wall, in units of eps k_B T / (z e lambda_D) (Grahame: 2 sinh(zeta / 2))");
+  if (with_upper) e.sublist("charge").set("upper", 0.0, "walls: charge: surface charge of the upper wall, same units");
+  e.sublist("newton").set("tolerance", 1e-10, "Newton stops when the largest update of psi is below this (thermal voltages, > 0)");
+  e.sublist("newton").set("max_iterations", 20, "Newton steps before the solve is called a failure (>= 1)");
+  p.sublist("solver").set("potential", systemSolverDefaults("GMRES", 50), "the potential's Newton systems: solver, preconditioner, Belos, MueLu");
+}
+
+enum class ZetaPattern { None, Cosine, Square };
+inline const Choices<ZetaPattern>& zetaPatterns() {
+  static const Choices<ZetaPattern> c{{"none", ZetaPattern::None}, {"cosine", ZetaPattern::Cosine}, {"square", ZetaPattern::Square}};
+  return c;
+}
+
+/// electrokinetics.zeta.pattern and its amplitude, wavelength and the upper wall's shift.
+inline void readZetaPattern(const Teuchos::ParameterList& z, bool charged, ElectrokineticSettings& s) {
+  ZetaPattern pattern = ZetaPattern::None;
+  try {
+    pattern = choose("electrokinetics.zeta.pattern", z.get<std::string>("pattern"), zetaPatterns());
+  } catch (const std::invalid_argument& x) {
+    throw DeckError(x.what());
+  }
+  if (pattern == ZetaPattern::None) return;
+  require(!charged, "electrokinetics.zeta.pattern is for walls: zeta (a charge pattern is not supported)");
+  const double amplitude = z.get<double>("amplitude"), wavelength = z.get<double>("wavelength"), shift = z.get<double>("upper_shift");
+  require(std::isfinite(amplitude) && std::abs(amplitude) <= 40.0, "electrokinetics.zeta.amplitude must be finite, |amplitude| <= 40 thermal voltages");
+  require(wavelength > 0.0 && std::isfinite(wavelength), "electrokinetics.zeta.wavelength must be > 0 (length)");
+  require(std::isfinite(shift), "electrokinetics.zeta.upper_shift must be finite (wavelengths)");
+  s.wall.amplitude = {{amplitude, amplitude}};
+  s.wall.wavenumber = 2.0 * M_PI / wavelength;
+  s.wall.phase = {{0.0, -2.0 * M_PI * shift}};
+  s.wall.square = pattern == ZetaPattern::Square;
+  s.wavelength = wavelength;
+}
+
+/// A patterned wall's wavelength must tile the periodic length `length` (DeckError otherwise).
+inline void requirePatternFits(const ElectrokineticSettings& s, double length) {
+  if (s.wavelength <= 0.0) return;
+  const double m = length / s.wavelength;
+  require(std::abs(m - std::round(m)) < 1e-9 * std::max(1.0, m) && std::round(m) >= 1,
+          "electrokinetics.zeta.wavelength " + std::to_string(s.wavelength) + " must divide the periodic length " + std::to_string(length) +
+              " (the pattern would jump at the periodic boundary): a whole number of wavelengths, at least one");
+}
+
+inline ElectrokineticSettings readElectrokinetics(const Teuchos::ParameterList& d) {
+  const auto& e = d.sublist("electrokinetics");
+  ElectrokineticSettings s;
+  bool charged = false;
+  try {
+    charged = choose("electrokinetics.walls", e.get<std::string>("walls"), wallCharges()) == WallCharge::Charge;
+    s.pb.linear = choose("electrokinetics.model", e.get<std::string>("model"), pbModels()) == PbModelKind::DebyeHuckel;
+    s.solver = d.sublist("solver").sublist("potential");
+    systemSettings("potential", s.solver);  // the check the solver makes
+  } catch (const std::invalid_argument& x) {
+    throw DeckError(x.what());
+  }
+  s.pb.debye_length = e.get<double>("debye_length");
+  require(s.pb.debye_length > 0.0 && std::isfinite(s.pb.debye_length), "electrokinetics.debye_length must be > 0 (length)");
+  for (int side = 0; side < 2; ++side) {
+    const char* name = side ? "upper" : "lower";
+    const double zeta = e.sublist("zeta").isParameter(name) ? e.sublist("zeta").get<double>(name) : 0.0;
+    const double charge = e.sublist("charge").isParameter(name) ? e.sublist("charge").get<double>(name) : 0.0;
+    require(std::isfinite(zeta) && std::abs(zeta) <= 40.0,
+            std::string("electrokinetics.zeta.") + name + " must be finite, |zeta| <= 40 thermal voltages (1 V at room temperature)");
+    require(std::isfinite(charge) && std::abs(charge) <= 1e6, std::string("electrokinetics.charge.") + name + " must be finite, |sigma| <= 1e6");
+    s.charge[side] = charged ? charge : 2.0 * std::sinh(0.5 * zeta);
+    s.zeta[side] = charged ? 2.0 * std::asinh(0.5 * charge) : zeta;
+    s.wall.base[side] = charged ? -charge / s.pb.debye_length : zeta;
+  }
+  s.pb.walls = charged ? ScalarWall::Neumann : ScalarWall::Dirichlet;
+  readZetaPattern(e.sublist("zeta"), charged, s);
+  s.pb.newton_tolerance = e.sublist("newton").get<double>("tolerance");
+  s.pb.newton_max_iterations = e.sublist("newton").get<int>("max_iterations");
+  require(s.pb.newton_tolerance > 0.0, "electrokinetics.newton.tolerance must be > 0 (thermal voltages)");
+  require(s.pb.newton_max_iterations >= 1, "electrokinetics.newton.max_iterations must be >= 1");
+  return s;
+}
+
+/// The applied field and the electrolyte's constants (flow scenes).
+inline void electroosmosisParameters(Teuchos::ParameterList& p, double field_x) {
+  Teuchos::ParameterList& e = p.sublist("electrokinetics");
+  e.sublist("field").set("x", field_x, "applied electric field E along x (potential units per length; uniform)");
+  e.sublist("field").set("y", 0.0, "applied electric field E along y");
+  e.set("permittivity", 1.0, "permittivity eps of the electrolyte (> 0; the Helmholtz-Smoluchowski velocity is -eps zeta E / mu)");
+  e.set("thermal_voltage", 1.0, "k_B T / z e in the deck's potential units (> 0; 1: potentials in thermal voltages; 0.025693 V for z = 1 at 25 C)");
+}
+
+inline void readElectroosmosis(const Teuchos::ParameterList& d, ElectrokineticSettings& s) {
+  const auto& e = d.sublist("electrokinetics");
+  s.field[0] = e.sublist("field").get<double>("x");
+  s.field[1] = e.sublist("field").get<double>("y");
+  s.permittivity = e.get<double>("permittivity");
+  s.thermal_voltage = e.get<double>("thermal_voltage");
+  require(std::isfinite(s.field[0]) && std::isfinite(s.field[1]), "electrokinetics.field.x and .y must be finite");
+  require(s.permittivity > 0.0 && std::isfinite(s.permittivity), "electrokinetics.permittivity must be > 0");
+  require(s.thermal_voltage > 0.0 && std::isfinite(s.thermal_voltage), "electrokinetics.thermal_voltage must be > 0");
+}
+
+}  // namespace Isph

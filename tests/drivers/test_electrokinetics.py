@@ -1,0 +1,177 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Electrokinetics (issue: electrokinetic flow). Scene pb_wall_1d: the electric double layer of a
+charged wall, the nonlinear Poisson-Boltzmann equation by Newton's method, against Gouy-Chapman.
+Scene eof_channel_2d: electro-osmotic flow in a slit, against the Debye-Hueckel profile.
+
+usage: test_electrokinetics.py ISPH SCENES_DIR
+pb_wall_1d:
+  - zeta = 1 thermal voltage (near-linear) at 2, 4 and 8 particles per Debye length, and zeta = 4
+    (nonlinear: the layer's steepest length is lambda_D / cosh(zeta/2) = lambda_D / 3.8) at 8, 16
+    and 32, kappa H = 20: spatial order of the relative L2 error >= 1.8 between each pair, Newton
+    converged in <= 8 iterations, its updates falling at least quadratically at the end
+  - charged walls (Neumann): the surface charge of zeta = 4 by Grahame's relation gives that
+    zeta's layer, order >= 1.8 from 8 to 16 per Debye length
+  - the Debye-Hueckel model against its own exponential layer: order >= 1.8, one Newton step and
+    corrections at the linear solver's tolerance
+  - 2 and 4 ranks give the one-rank potential (error equal to 1e-8 relative)
+  - a Newton that cannot converge in its iterations is a failure (exit 1, the report says why)
+  - bad input exits 2 naming the key
+eof_channel_2d (fixed particles, backward Euler at CFL 2 to the steady state, unless said):
+  - kappa H = 10 at 20, 40, 80 across: order >= 1.8, relative L2 error < 1% at 40 across; the
+    same with Lagrangian particles (the deck as shipped: the layer's potential solved every step)
+  - electro-osmotic plus pressure-driven flow (body force): error < 1% at 40 across
+  - thin layers (kappa H = 50, 2 particles per Debye length): the core's mean velocity within
+    0.1% of the Helmholtz-Smoluchowski velocity, the profile within 1%
+  - 2 and 4 ranks give the one-rank error (1e-8 relative); Lagrangian on 2 ranks (1e-6: Newton
+    starts afresh after each migration, its tolerance 1e-10)
+eof_patterned_2d (zeta = -cos(pi x) on both walls, Stokes cells, as shipped: kappa H = 50):
+  - the stream function within 3% of the thin-layer solution to first order in lambda (0.5%
+    measured), on 1 and 2 ranks alike (1e-8); the leading order's error halves with lambda
+    (kappa H = 25 -> 50: first order in lambda, the thin-layer limit)
+  - a wavelength that does not tile the periodic length exits 2 naming the key
+"""
+import math, os, sys
+from flowtest import check, finish, order, run
+
+isph, scenes = sys.argv[1], sys.argv[2]
+deck = os.path.join(scenes, "pb_wall_1d.yaml")
+eof = os.path.join(scenes, "eof_channel_2d.yaml")
+resolutions = {1.0: (40, 80, 160), 4.0: (160, 320, 640)}  # lambda_D / dx = 2, 4, 8 and 8, 16, 32
+
+
+def solve(sets, np=None):
+    code, r, err = run(isph, deck, sets, np=np)
+    ok = code == 0 and r is not None and r["valid"]
+    check(ok, f"{' '.join(sets)}{f' on {np} ranks' if np else ''} runs, Newton converges {err[-300:] if not ok else ''}")
+    return r if ok else None
+
+
+for zeta in (1.0, 4.0):
+    errs = {}
+    for res in resolutions[zeta]:
+        r = solve([f"resolution={res}", f"electrokinetics.zeta.lower={zeta}"])
+        if not r:
+            continue
+        e, n = r["error"]["potential_l2_relative"], r["newton"]
+        errs[res] = e
+        print(f"  zeta {zeta:g}, {res} across (lambda/dx {r['debye_length_over_dx']:g}): error {e:.4e} (max {r['error']['potential_max']:.3e}), "
+              f"Newton {n['iterations']} iterations, {n['linear_iterations']} linear, updates {', '.join(f'{u:.1e}' for u in n['update_history'])}")
+        check(n["iterations"] <= 8, f"zeta {zeta:g}, {res} across: Newton in {n['iterations']} <= 8 iterations")
+        u = n["update_history"]
+        check(len(u) >= 3 and u[-1] <= max(u[-2] ** 2, 1e-12) * 10, f"zeta {zeta:g}, {res} across: the last updates fall quadratically ({u[-2]:.1e} -> {u[-1]:.1e})")
+    if len(errs) == 3:
+        a, b, c = resolutions[zeta]
+        p1, p2 = order(errs[a], errs[b], a, b), order(errs[b], errs[c], b, c)
+        check(p1 >= 1.8 and p2 >= 1.8, f"zeta {zeta:g}: spatial order {p1:.2f} ({a} -> {b}), {p2:.2f} ({b} -> {c}) >= 1.8")
+
+sigma = 2.0 * math.sinh(2.0)  # Grahame: the charge of a zeta = 4 layer
+charged = {}
+for res in (160, 320):
+    r = solve([f"resolution={res}", "electrokinetics.walls=charge", f"electrokinetics.charge.lower={sigma!r}"])
+    if r:
+        charged[res] = r["error"]["potential_l2_relative"]
+        print(f"  charge {sigma:.4f}, {res} across: zeta {r['zeta']:.6f}, error {charged[res]:.4e}, Newton {r['newton']['iterations']} iterations")
+        check(abs(r["zeta"] - 4.0) < 1e-9, f"charged wall: Grahame's zeta {r['zeta']:.9f} = 4")
+if len(charged) == 2:
+    p = order(charged[160], charged[320], 160, 320)
+    check(p >= 1.8, f"charged wall: spatial order {p:.2f} (160 -> 320) >= 1.8")
+
+dh = {}
+for res in (80, 160):
+    r = solve([f"resolution={res}", "electrokinetics.model=debye_huckel"])
+    if r:
+        n = r["newton"]
+        dh[res] = r["error"]["potential_l2_relative"]
+        print(f"  Debye-Hueckel, {res} across: error {dh[res]:.4e}, Newton {n['iterations']} iterations")
+        # a linear problem: one solve, then an update at the linear solver's tolerance (1e-10 relative), maybe one more
+        check(n["iterations"] <= 3 and n["update_history"][1] < 1e-8,
+              f"Debye-Hueckel: one Newton step and corrections below 1e-8 ({n['iterations']} iterations, second update {n['update_history'][1]:.1e})")
+if len(dh) == 2:
+    p = order(dh[80], dh[160], 80, 160)
+    check(p >= 1.8, f"Debye-Hueckel: spatial order {p:.2f} (80 -> 160) >= 1.8")
+
+base = {}
+for np in (None, 2, 4):
+    r = solve(["resolution=80", "electrokinetics.zeta.lower=4"], np=np)
+    base[np] = r["error"]["potential_l2_relative"] if r else float("nan")
+for np in (2, 4):
+    diff = abs(base[np] - base[None]) / base[None]
+    check(diff < 1e-8, f"{np} ranks: error {base[np]:.10e} vs one rank {base[None]:.10e} (relative {diff:.1e} < 1e-8)")
+
+code, r, err = run(isph, deck, ["resolution=40", "electrokinetics.zeta.lower=8", "electrokinetics.newton.max_iterations=2"])
+check(code == 1 and r is not None and not r["valid"] and "did not converge" in r["newton"].get("failure", ""),
+      f"a Newton short of iterations fails (exit {code}): {r['newton'].get('failure', '') if r else err[-200:]}")
+
+for sets, says in ((["electrokinetics.debye_length=0"], "electrokinetics.debye_length must be > 0"),
+                   (["electrokinetics.model=linear"], "electrokinetics.model must be"),
+                   (["electrokinetics.zeta.lower=100"], "electrokinetics.zeta.lower must be finite"),
+                   (["electrokinetics.newton.tolerance=-1"], "electrokinetics.newton.tolerance must be > 0")):
+    code, _, err = run(isph, deck, sets)
+    check(code == 2 and says in err, f"{sets[0]}: exit {code} (2), says '{says}' {'' if says in err else err[-200:]}")
+steady = ["progress.every=0", "particles.move=fixed", "time.cfl=2", "time.theta=1"]
+
+
+def flow(sets, np=None, label=""):
+    code, r, err = run(isph, eof, sets, np=np)
+    ok = code == 0 and r is not None and r["valid"]
+    check(ok, f"eof_channel_2d {label or ' '.join(sets)}{f' on {np} ranks' if np else ''} runs {err[-300:] if not ok else ''}")
+    if not ok:
+        return None
+    e = r["error"]
+    print(f"  eof {label or ' '.join(sets)}: error {e['velocity_rms_relative']:.4e}, core {e.get('core_velocity', float('nan')):.6f} "
+          f"(slip {e.get('slip_velocity', float('nan')):g}), {r['steps']} steps, Newton {r['electrokinetics']['newton']['iterations_mean']:.2f} per solve, "
+          f"{r['time']['total_s']:.2f} s")
+    return e
+
+
+eo = {}
+for res in (20, 40, 80):
+    e = flow(steady + [f"resolution={res}"], label=f"{res} across")
+    eo[res] = e["velocity_rms_relative"] if e else float("nan")
+p1, p2 = order(eo[20], eo[40], 20, 40), order(eo[40], eo[80], 40, 80)
+check(p1 >= 1.8 and p2 >= 1.8, f"eof kappa H = 10: order {p1:.2f} (20 -> 40), {p2:.2f} (40 -> 80) >= 1.8")
+check(eo[40] < 0.01, f"eof kappa H = 10, 40 across: error {eo[40]:.3e} < 1%")
+e = flow(["progress.every=0"], label="Lagrangian, 40 across")
+check(e is not None and e["velocity_rms_relative"] < 0.01, f"eof Lagrangian 40 across: error < 1%")
+e = flow(steady + ["flow.body_force=8"], label="with a pressure gradient")
+check(e is not None and e["velocity_rms_relative"] < 0.01, f"eof + Poiseuille 40 across: error < 1%")
+e = flow(steady + ["resolution=100", "channel.length=0.1", "electrokinetics.debye_length=0.02"], label="kappa H = 50")
+if e:
+    core = e["core_velocity"] / e["slip_velocity"]
+    check(abs(core - 1.0) < 1e-3 and e["velocity_rms_relative"] < 0.01,
+          f"thin layers: core velocity {core:.6f} of Helmholtz-Smoluchowski's (within 0.1%), profile error {e['velocity_rms_relative']:.3e} < 1%")
+for np in (2, 4):
+    e = flow(steady, np=np, label="40 across")
+    diff = abs(e["velocity_rms_relative"] - eo[40]) / eo[40] if e else float("nan")
+    check(diff < 1e-8, f"eof {np} ranks: error {e['velocity_rms_relative'] if e else float('nan'):.10e} vs one rank {eo[40]:.10e} ({diff:.1e} < 1e-8)")
+lag = {np: flow(["progress.every=0", "resolution=20"], np=np, label="Lagrangian, 20 across") for np in (None, 2)}
+if all(lag.values()):
+    diff = abs(lag[2]["velocity_rms_relative"] - lag[None]["velocity_rms_relative"]) / lag[None]["velocity_rms_relative"]
+    check(diff < 1e-6, f"eof Lagrangian 2 ranks: relative difference {diff:.1e} < 1e-6")
+for sets, says in ((["electrokinetics.permittivity=0"], "electrokinetics.permittivity must be > 0"),
+                   (["electrokinetics.field.x=0", "electrokinetics.zeta.lower=0", "electrokinetics.zeta.upper=0"], "nothing drives the flow")):
+    code, _, err = run(isph, eof, sets)
+    check(code == 2 and says in err, f"eof {sets[0]}: exit {code} (2), says '{says}' {'' if says in err else err[-200:]}")
+patterned = os.path.join(scenes, "eof_patterned_2d.yaml")
+cells = {}
+for lam, res, np in ((0.04, 50, None), (0.02, 100, None), (0.02, 100, 2)):
+    code, r, err = run(isph, patterned, ["progress.every=0", f"resolution={res}", f"electrokinetics.debye_length={lam}"], np=np)
+    ok = code == 0 and r is not None and r["valid"]
+    check(ok, f"eof_patterned_2d lambda {lam}, {res} across{f' on {np} ranks' if np else ''} runs {err[-300:] if not ok else ''}")
+    if ok:
+        e = r["error"]
+        cells[(lam, np)] = e
+        print(f"  cells, lambda {lam} ({res} across{f', {np} ranks' if np else ''}): stream function {e['stream_function_relative']:.4e} (leading order "
+              f"{e['stream_function_relative_leading_order']:.4e}), core velocity {e['core_velocity_relative']:.4e}, {r['time']['total_s']:.1f} s")
+if (0.02, None) in cells:
+    e = cells[(0.02, None)]
+    check(e["stream_function_relative"] < 0.03, f"Ajdari's cells, kappa H = 50: stream function {e['stream_function_relative']:.3e} within 3%")
+if (0.04, None) in cells and (0.02, None) in cells:
+    p = order(cells[(0.04, None)]["stream_function_relative_leading_order"], cells[(0.02, None)]["stream_function_relative_leading_order"], 25, 50)
+    check(p >= 0.8, f"the leading-order thin-layer error falls as lambda^{p:.2f} (>= 0.8: the thin-layer limit)")
+if (0.02, 2) in cells and (0.02, None) in cells:
+    a, b = cells[(0.02, 2)]["stream_function_relative"], cells[(0.02, None)]["stream_function_relative"]
+    check(abs(a - b) / b < 1e-8, f"cells on 2 ranks: {a:.10e} vs {b:.10e}")
+code, _, err = run(isph, patterned, ["electrokinetics.zeta.wavelength=0.7"])
+check(code == 2 and "electrokinetics.zeta.wavelength" in err, f"a wavelength that does not tile the length: exit {code} (2) {err[-200:]}")
+finish("electrokinetics")
