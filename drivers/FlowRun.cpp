@@ -7,6 +7,7 @@
 #include "ReportFiles.hpp"
 #include <src/Checkpoint.hpp>
 #include <src/ElectrokineticForce.hpp>
+#include <src/PassiveSpecies.hpp>
 #include <src/ParticleOutput.hpp>
 #include <src/MemoryUse.hpp>
 #include <src/ProjectionSolver.hpp>
@@ -224,10 +225,9 @@ template <class Solver> BenchmarkFigures benchmarkFigures(Solver& solver, const 
 
 /// The report: the summary, the case's error section, the benchmark section; published by
 /// rank 0. Returns the exit code.
-template <int Dim, class Solver, class Physics>
+template <int Dim, class Solver>
 int reportRun(MPI_Comm comm, const std::string& scene, const FlowSettings& s, const Teuchos::ParameterList& deck, const RunOptions& options, FlowCase<Dim>& c,
-              Solver& solver, const PhaseTimer& timer, const EnergyWatch& energy, const RunRecord<Dim>& record, const StepPlan& plan, const RunTimes& times,
-              const Physics* physics) {
+              Solver& solver, const PhaseTimer& timer, const EnergyWatch& energy, const RunRecord<Dim>& record, const StepPlan& plan, const RunTimes& times) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   const FlowErrors err = c.reference->errors(comm, solver.particles(), solver.time());
@@ -244,7 +244,7 @@ int reportRun(MPI_Comm comm, const std::string& scene, const FlowSettings& s, co
   c.geometry->report(e);
   c.reference->report(e, comm, solver.particles(), solver.time());
   reportBody(r, sum, !s.benchmark);
-  if (physics) physics->report(r["electrokinetics"], comm);
+  for (const auto* piece : solver.physics()) piece->report(r[piece->name()], comm);
   if (record.restarts > 0) {
     r["restart"]["from_step"] = record.restarted_from;
     r["restart"]["restarts"] = record.restarts;
@@ -269,6 +269,26 @@ int reportRun(MPI_Comm comm, const std::string& scene, const FlowSettings& s, co
   return valid ? 0 : 1;
 }
 
+/// The physics pieces' fields for the particle output.
+template <class Solver> std::vector<NamedField> outputFields(const Solver& solver) {
+  std::vector<NamedField> out;
+  for (const auto* piece : solver.physics())
+    for (auto& f : piece->outputFields()) out.push_back(f);
+  return out;
+}
+
+/// The case's physics pieces for this kernel (electrokinetics, a passive species), in the order the step calls them.
+template <int Dim, class Kernel>
+std::vector<std::unique_ptr<StepPhysics<Dim, Kernel>>> physicsPieces(MPI_Comm comm, const FlowCase<Dim>& c, const RunOptions& options) {
+  std::vector<std::unique_ptr<StepPhysics<Dim, Kernel>>> pieces;
+  if (c.electrokinetics) pieces.push_back(std::make_unique<ElectrokineticForce<Dim, Kernel>>(comm, *c.electrokinetics));
+  if (c.species) {
+    require(options.restart.empty(), "--restart: the species' concentration is not in checkpoints yet (a run with species starts from its initial state)");
+    pieces.push_back(std::make_unique<PassiveSpecies<Dim, Kernel>>(comm, *c.species));
+  }
+  return pieces;
+}
+
 template <int Dim, class Kernel>
 int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, const Teuchos::ParameterList& deck, const RunOptions& options, FlowCase<Dim>& c) {
   int rank = 0;
@@ -289,10 +309,11 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
   Particles<Dim> P = startingParticles(comm, options, plan, c, restart, ke_restart);
   const Kernel w(s.h_over_dx * dx);
   const Teuchos::ParameterList helmholtz = helmholtzParameters(deck, s, plan.dt, w.h);
-  std::unique_ptr<StepPhysics<Dim, Kernel>> physics;
-  if (c.electrokinetics) physics = std::make_unique<ElectrokineticForce<Dim, Kernel>>(comm, *c.electrokinetics);
+  const auto pieces = physicsPieces<Dim, Kernel>(comm, c, options);
+  PhysicsList<Dim, Kernel> physics;
+  for (const auto& piece : pieces) physics.push_back(piece.get());
   ProjectionSolver<Dim, Kernel> solver(comm, c.geometry->box(), w, projectionSettings(s, c, plan.dt, dx), helmholtz, deck.sublist("solver").sublist("poisson"),
-                                       std::move(P), timer, restart, physics.get());
+                                       std::move(P), timer, restart, physics);
   std::unique_ptr<ParticleOutput<Dim>> output;
   if (s.output_every > 0) output = std::make_unique<ParticleOutput<Dim>>(comm, options.output_dir);
   const double ke_now = fluidHealth(comm, solver.particles()).first;
@@ -303,7 +324,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
     record.restore(restart.run, restart.step);  // continues the report and the output series
   } else if (output) {
     auto t = timer.time("output");
-    output->write(solver.particles(), 0, 0.0);
+    output->write(solver.particles(), 0, 0.0, outputFields(solver));
   }
 
   // the step loop: step, check, observe, checkpoint, output, progress
@@ -320,12 +341,15 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
     solver.step();
     {
       auto t = timer.time("diagnostics");
-      if (energy.check(comm, solver.particles(), n)) c.reference->observe(comm, solver.particles(), solver.time());
+      if (energy.check(comm, solver.particles(), n)) {
+        c.reference->observe(comm, solver.particles(), solver.time());
+        for (auto* piece : solver.physics()) piece->observe(comm, solver.particles(), solver.time());
+      }
     }
     if (!energy.failure().empty()) break;
     if (output && (n % s.output_every == 0 || n == plan.steps)) {  // before the checkpoint, which lists it
       auto t = timer.time("output");
-      output->write(solver.particles(), n, solver.time());
+      output->write(solver.particles(), n, solver.time(), outputFields(solver));
     }
     if (s.checkpoint_every > 0 && !solver.failed() && (n % s.checkpoint_every == 0 || n == plan.steps)) {
       auto t = timer.time("checkpoint");
@@ -342,7 +366,7 @@ int runFlow(MPI_Comm comm, const std::string& scene, const FlowSettings& s, cons
     if (!options.output_dir.empty()) writeCheckpoint<Dim>(comm, options.output_dir + "/last_good.h5", solver, plan.dt, ke_initial, record);
   }
   return reportRun(comm, scene, s, deck, options, c, solver, timer, energy, record, plan,
-                   {t_start, loop_s, timed_s, warmup_s, memory_estimate, memory_baseline}, physics.get());
+                   {t_start, loop_s, timed_s, warmup_s, memory_estimate, memory_baseline});
 }
 
 }  // namespace

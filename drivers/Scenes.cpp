@@ -18,6 +18,7 @@ std::unique_ptr<Scene> makeBeadPackScene();
 std::unique_ptr<Scene> makeDoubleLayerScene();
 std::unique_ptr<Scene> makeEofChannelScene();
 std::unique_ptr<Scene> makeEofPatternedScene();
+std::unique_ptr<Scene> makeMixingChannelScene();
 
 const std::map<std::string, SceneFactory>& sceneRegistry() {
   static const std::map<std::string, SceneFactory> registry{
@@ -36,6 +37,7 @@ const std::map<std::string, SceneFactory>& sceneRegistry() {
       {"pb_wall_1d", makeDoubleLayerScene},
       {"eof_channel_2d", makeEofChannelScene},
       {"eof_patterned_2d", makeEofPatternedScene},
+      {"mixing_channel_2d", makeMixingChannelScene},
   };
   return registry;
 }

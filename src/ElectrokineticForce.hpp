@@ -17,6 +17,8 @@ template <int Dim, class Kernel> class ElectrokineticForce : public StepPhysics<
 public:
   ElectrokineticForce(MPI_Comm comm, const ElectrokineticSettings& s) : comm_(comm), s_(s), pb_(comm, s.pb, s.solver) { MPI_Comm_size(comm, &ranks_); }
 
+  const char* name() const override { return "electrokinetics"; }
+
   void rebuilt(const Discretization<Dim, Kernel>& disc, const Particles<Dim>& P) override {
     pb_.setColumns(disc.columns(), P);
     if (static_cast<int>(psi_.extent(0)) < P.capacity()) {
@@ -45,9 +47,14 @@ public:
     addElectricForce(ExecSpace(), n_fluid, Dim, dt * s_.permittivity * m.kappa2 * s_.thermal_voltage / density, m, E, ConstScalarView<MemSpace>(psi_), rhs);
   }
 
+  std::vector<std::pair<std::string, ConstScalarView<MemSpace>>> outputFields() const override { return {{"potential", psi_}}; }
+
   void report(YamlNode& e, MPI_Comm) const override {
     e["model"] = s_.pb.linear ? "debye_huckel" : "nonlinear";
+    e["units"] = s_.si ? "si" : "thermal";
     e["debye_length"] = s_.pb.debye_length;
+    e["thermal_voltage"] = s_.thermal_voltage;
+    e["permittivity"] = s_.permittivity;
     e["zeta"]["lower"] = s_.zeta[0];
     e["zeta"]["upper"] = s_.zeta[1];
     YamlNode& n = e["newton"];

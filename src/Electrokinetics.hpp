@@ -32,6 +32,7 @@ struct ElectrokineticSettings {
   double field[3] = {0.0, 0.0, 0.0};  ///< E (the deck's potential units per length)
   double permittivity = 1.0;          ///< epsilon
   double thermal_voltage = 1.0;       ///< k_B T / z e in the deck's potential units
+  bool si = false;                    ///< electrokinetics.units: si (the three above and the Debye length from the electrolyte)
   /// The Helmholtz-Smoluchowski velocity of the lower wall, -eps zeta E_x / mu.
   double slipVelocity(double density, double viscosity) const { return -permittivity * zeta[0] * thermal_voltage * field[0] / (density * viscosity); }
 };

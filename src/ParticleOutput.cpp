@@ -39,6 +39,7 @@ long long writeParticleFile(MPI_Comm comm, const std::string& path, const Output
   Hdf5::writeRows(file, "gid", H5T_NATIVE_LLONG, f.gid.data(), offset, n, total, 1);
   Hdf5::writeRows(file, "rank", H5T_NATIVE_INT, f.rank.data(), offset, n, total, 1);
   Hdf5::writeRows(file, "kind", H5T_NATIVE_INT, f.kind.data(), offset, n, total, 1);
+  for (const auto& [name, values] : f.extra) Hdf5::writeRows(file, name.c_str(), H5T_NATIVE_DOUBLE, values.data(), offset, n, total, 1);
   const hid_t aspace = H5Screate(H5S_SCALAR);
   const hid_t attr = H5Acreate2(file, "Time", H5T_NATIVE_DOUBLE, aspace, H5P_DEFAULT, H5P_DEFAULT);
   check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &time), "time attribute");
@@ -51,7 +52,8 @@ long long writeParticleFile(MPI_Comm comm, const std::string& path, const Output
   return total;
 }
 
-void resumeSeries(const std::string& dir, int step, std::vector<std::pair<int, double>>& steps, std::vector<long long>& counts) {
+void resumeSeries(const std::string& dir, int step, std::vector<std::pair<int, double>>& steps, std::vector<long long>& counts,
+                  const std::vector<std::string>& extra) {
   if (DIR* d = ::opendir(dir.c_str())) {
     std::vector<std::string> doomed;
     while (const dirent* e = ::readdir(d)) {
@@ -76,10 +78,11 @@ void resumeSeries(const std::string& dir, int step, std::vector<std::pair<int, d
     }
   steps = kept_steps;
   counts = kept_counts;
-  if (!steps.empty()) writeXdmf(dir, steps, counts);
+  if (!steps.empty()) writeXdmf(dir, steps, counts, extra);
 }
 
-void writeXdmf(const std::string& dir, const std::vector<std::pair<int, double>>& steps, const std::vector<long long>& counts) {
+void writeXdmf(const std::string& dir, const std::vector<std::pair<int, double>>& steps, const std::vector<long long>& counts,
+               const std::vector<std::string>& extra) {
   auto grid = [&](std::ostream& o, int step, double time, long long n) {
     const std::string h5 = "particles_" + std::to_string(step) + ".h5";
     o << "    <Grid Name=\"step " << step << "\" GridType=\"Uniform\">\n"
@@ -95,6 +98,9 @@ void writeXdmf(const std::string& dir, const std::vector<std::pair<int, double>>
     for (const auto& a : attrs)
       o << "      <Attribute Name=\"" << a[0] << "\" AttributeType=\"" << a[1] << "\" Center=\"Node\"><DataItem Dimensions=\"" << n << a[2]
         << "\" NumberType=\"" << a[3] << "\" Format=\"HDF\">" << h5 << ":/" << a[0] << "</DataItem></Attribute>\n";
+    for (const auto& name : extra)
+      o << "      <Attribute Name=\"" << name << "\" AttributeType=\"Scalar\" Center=\"Node\"><DataItem Dimensions=\"" << n
+        << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5 << ":/" << name << "</DataItem></Attribute>\n";
     o << "    </Grid>\n";
   };
   const auto& [step, time] = steps.back();

@@ -46,10 +46,10 @@ template <int Dim, class Kernel> class ProjectionSolver {
 public:
   ProjectionSolver(MPI_Comm comm, const Box<Dim>& box, const Kernel& w, const ProjectionSettings& s, const Teuchos::ParameterList& helmholtz,
                    const Teuchos::ParameterList& poisson, Particles<Dim> particles, PhaseTimer& timer, const RestartPoint& restart = {},
-                   StepPhysics<Dim, Kernel>* physics = nullptr)
+                   PhysicsList<Dim, Kernel> physics = {})
       : comm_(comm), box_(box), s_(s), mode_(stepMode(particles.hasWalls(), s.motion, s.theta)), P_(std::move(particles)),
         disc_(comm, box, w, s.skin, s.mls_order), sys_(comm, helmholtz, poisson, mode_.implicitViscous(), true), partitioner_(comm), timer_(timer),
-        motion_(comm, s_, mode_, P_, disc_, w_), physics_(physics), time_(restart.time), steps_(restart.step) {
+        motion_(comm, s_, mode_, P_, disc_, w_), physics_(std::move(physics)), time_(restart.time), steps_(restart.step) {
     MPI_Comm_rank(comm, &rank_);
     MPI_Comm_size(comm, &ranks_);
     if (const std::string why = unsupported(mode_); !why.empty()) throw std::invalid_argument(why);
@@ -100,10 +100,11 @@ public:
       auto t = timer_.time("walls");
       wallRows(geometry_moved);
     }
-    // 2c. a physics piece on the moved geometry (electrokinetics: the double layer's potential)
-    if (physics_ && geometry_moved) {
-      auto t = timer_.time("electrokinetics");
-      fail("electrokinetics", physics_->geometry(disc_, P_, pattern_));
+    // 2c. the physics pieces on the moved geometry (electrokinetics: the double layer's potential)
+    for (auto* piece : physics_) {
+      if (!geometry_moved || failed()) break;
+      auto t = timer_.time(piece->name());
+      fail(piece->name(), piece->geometry(disc_, P_, pattern_));
     }
     if (failed()) return;
     geometry_current_ = true;
@@ -126,6 +127,13 @@ public:
       auto t = timer_.time("projection");
       correct();
     }
+    // 5b. the physics pieces' own fields with u^{n+1} (a passive species: advection-diffusion)
+    for (auto* piece : physics_) {
+      if (failed()) break;
+      auto t = timer_.time(piece->name());
+      fail(piece->name(), piece->advance(disc_, P_, s_.dt));
+    }
+    if (failed()) return;
     // 6. advection x^{n+1} = x^n + dt (u^n + u^{n+1}) / 2, then shifting
     {
       auto t = timer_.time("advection");
@@ -169,7 +177,8 @@ public:
     if (s_.singularPoisson()) removeWeightedMean(Kokkos::subview(again, Kokkos::ALL(), 0));
     return {relativeMaxDifference(comm_, P_.n_owned, again, w_.dp_cols), st.iterations == last_poisson_iterations_};
   }
-  const LinearSystems& systems() const { return sys_; }  ///< the implicit systems (their levels, for the bandwidth model)
+  const LinearSystems& systems() const { return sys_; }
+  const PhysicsList<Dim, Kernel>& physics() const { return physics_; }  ///< the implicit systems (their levels, for the bandwidth model)
   /// Owned particles, owned fluid particles and neighbour pairs of the owned rows, summed over ranks.
   std::array<long long, 3> globalCounts() const {
     std::array<long long, 3> c{P_.n_owned, disc_.numFluid(), static_cast<long long>(disc_.neighbors().numPairs())};
@@ -226,7 +235,7 @@ private:
       ns.pin_row = localIndexOf(ExecSpace(), n, P_.gid, GO(0));
     }
     sys_.setColumns(disc_.columns(), w_.coords, ns);
-    if (physics_) physics_->rebuilt(disc_, P_);
+    for (auto* piece : physics_) piece->rebuilt(disc_, P_);
     check_neighbors_ = true;
     motion_.rebuilt();
     geometry_current_ = false;
@@ -288,7 +297,7 @@ private:
     for (int d = 0; d < 3; ++d) terms.g[d] = s_.body_force[d];
     if (terms.r > 0.0) sys_.applyHelmholtz(w_.un, w_.au);
     helmholtzRhs(ExecSpace(), n, disc_.numFluid(), terms, w_.un, w_.au, cpoints(w_.grad), cpoints(w_.known), w_.rhs);
-    if (physics_) physics_->addForce(disc_.numFluid(), dt, s_.density, w_.rhs);  // its body force (electro-osmosis: the field on the layer's charge)
+    for (auto* piece : physics_) piece->addForce(disc_.numFluid(), dt, s_.density, w_.rhs);  // body forces (electro-osmosis: the field on the layer's charge)
     record(sys_.solveHelmholtz(w_.rhs, w_.ustar_cols), counts_.helmholtz, "Helmholtz");
   }
 
@@ -370,7 +379,7 @@ private:
   PhaseTimer& timer_;
   StepWork<Dim> w_;
   ParticleMotion<Dim, Kernel> motion_;  ///< to the midpoint, advection, shifting (references P_, disc_, w_)
-  StepPhysics<Dim, Kernel>* physics_;   ///< a physics piece besides Navier-Stokes, or none (not owned)
+  PhysicsList<Dim, Kernel> physics_;    ///< physics pieces besides Navier-Stokes (not owned)
   MatrixPattern pattern_;
   ScalarView<MemSpace> rows_;  ///< the Laplacian's rows (velocity rows with walls): w_.rows, or the matrices' storage
   double time_ = 0.0, divergence_ = std::numeric_limits<double>::quiet_NaN(), max_speed_ = 0.0, skin_ = 0.0;

@@ -1,29 +1,42 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-/// \brief A physics piece of the projection step besides Navier-Stokes (electrokinetics; next,
-/// surface tension): virtual at this level, its loops kernels below. The step calls it at fixed
-/// points in phase order (src/ProjectionSolver.hpp): after a neighbour rebuild, after the
-/// step's geometry moved (pairs, volumes, corrections and wall distances at the midpoint), and
-/// in the predictor, where it adds its body force. A scene without one allocates nothing of it,
-/// and its phase reads zero.
+/// \brief A physics piece of the projection step besides Navier-Stokes (electrokinetics, a
+/// passive species; next, surface tension): virtual at this level, its loops kernels below. The
+/// step calls its pieces at fixed points in phase order (src/ProjectionSolver.hpp), each timed in
+/// its own phase: after a neighbour rebuild; after the step's geometry moved (pairs, volumes,
+/// corrections and wall distances at the midpoint); in the predictor, where it adds its body
+/// force; and after the projection, with u^{n+1}, where it advances its own fields. A scene
+/// without a piece allocates nothing of it, and its phase reads zero.
 #include "Discretization.hpp"
 #include "LinearSystems.hpp"
 #include "Yaml.hpp"
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace Isph {
 
 template <int Dim, class Kernel> class StepPhysics {
 public:
   virtual ~StepPhysics() = default;
+  /// Its phase (one of projectionPhases()) and its report section's name.
+  virtual const char* name() const = 0;
   /// New columns after a neighbour rebuild (with more than one rank the particles may have moved between ranks).
-  virtual void rebuilt(const Discretization<Dim, Kernel>& disc, const Particles<Dim>& P) = 0;
+  virtual void rebuilt(const Discretization<Dim, Kernel>&, const Particles<Dim>&) {}
   /// The geometry moved (pattern: the pairs' matrix pattern): "" or why the piece failed.
-  virtual std::string geometry(const Discretization<Dim, Kernel>& disc, const Particles<Dim>& P, const MatrixPattern& pattern) = 0;
+  virtual std::string geometry(const Discretization<Dim, Kernel>&, const Particles<Dim>&, const MatrixPattern&) { return ""; }
   /// rhs += dt times its body force per unit mass, on the owned fluid rows 0 ... n_fluid - 1.
-  virtual void addForce(int n_fluid, double dt, double density, const ColumnsView& rhs) const = 0;
+  virtual void addForce(int /*n_fluid*/, double /*dt*/, double /*density*/, const ColumnsView& /*rhs*/) const {}
+  /// Advances its fields over the step dt, the velocity u^{n+1} (ghosts current): "" or why it failed.
+  virtual std::string advance(const Discretization<Dim, Kernel>&, const Particles<Dim>&, double /*dt*/) { return ""; }
+  /// Called after every completed step at time t (collective): a piece may sample its diagnostics.
+  virtual void observe(MPI_Comm, const Particles<Dim>&, double /*t*/) {}
+  /// Its fields of the owned particles for the particle output (name, values).
+  virtual std::vector<std::pair<std::string, ConstScalarView<MemSpace>>> outputFields() const { return {}; }
   /// Its section of the report (collective).
   virtual void report(YamlNode& node, MPI_Comm comm) const = 0;
 };
+
+template <int Dim, class Kernel> using PhysicsList = std::vector<StepPhysics<Dim, Kernel>*>;
 
 }  // namespace Isph

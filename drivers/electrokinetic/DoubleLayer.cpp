@@ -115,6 +115,9 @@ template <class Kernel> int runStrip(MPI_Comm comm, const StripSettings& s, cons
   r["fluid_particles"] = counts[1];
   r["ranks"] = ranks;
   r["resolution"] = s.flow.resolution;
+  r["units"] = s.ek.si ? "si" : "thermal";
+  r["debye_length"] = s.ek.pb.debye_length;
+  r["thermal_voltage"] = s.ek.thermal_voltage;
   r["debye_length_over_dx"] = s.ek.pb.debye_length / dx;
   r["kappa_height"] = H / s.ek.pb.debye_length;
   r["model"] = s.ek.pb.linear ? "debye_huckel" : "nonlinear";

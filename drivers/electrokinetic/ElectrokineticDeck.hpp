@@ -5,6 +5,7 @@
 /// are in thermal voltages k_B T / z e, lengths in the scene's units.
 #include "../FlowDeck.hpp"
 #include <src/Electrokinetics.hpp>
+#include <src/SpeciesSettings.hpp>
 #include <cmath>
 #include <string>
 
@@ -26,7 +27,15 @@ inline const Choices<WallCharge>& wallCharges() {
 inline void electrokineticParameters(Teuchos::ParameterList& p, double debye_length, double zeta_lower, bool with_upper, double zeta_upper = 0.0) {
   Teuchos::ParameterList& e = p.sublist("electrokinetics");
   e.set("model", std::string("nonlinear"), "nonlinear (Poisson-Boltzmann, sinh) or debye_huckel (linearised: sinh psi -> psi)");
-  e.set("debye_length", debye_length, "Debye length 1/kappa of the electrolyte (length, > 0)");
+  e.set("units", std::string("thermal"),
+        "thermal (potentials in thermal voltages k_B T / z e, debye_length as given) or si (volts, metres, V/m, C/m^2: the Debye length, thermal "
+        "voltage and permittivity from electrolyte.*)");
+  e.set("debye_length", debye_length, "units: thermal: Debye length 1/kappa of the electrolyte (length, > 0)");
+  Teuchos::ParameterList& salt = e.sublist("electrolyte");
+  salt.set("concentration", 1.0, "units: si: bulk concentration of the symmetric z:z salt, mol/m^3 (= mM; > 0)");
+  salt.set("temperature", 298.15, "units: si: temperature, K (> 0)");
+  salt.set("valence", 1, "units: si: the ions' valence z (>= 1)");
+  salt.set("relative_permittivity", 78.5, "units: si: the solvent's relative permittivity (> 0; water at 25 C: 78.5)");
   e.set("walls", std::string("zeta"),
         "zeta (the walls' potential given: Dirichlet) or charge (their surface charge: Neumann, the potential's normal derivative -sigma / lambda_D)");
   e.sublist("zeta").set("lower", zeta_lower, "zeta potential of the lower wall (y = 0), in thermal voltages k_B T / z e");
@@ -44,14 +53,36 @@ inline void electrokineticParameters(Teuchos::ParameterList& p, double debye_len
   p.sublist("solver").set("potential", systemSolverDefaults("GMRES", 50), "the potential's Newton systems: solver, preconditioner, Belos, MueLu");
 }
 
+enum class UnitSystem { Thermal, SI };
+inline const Choices<UnitSystem>& unitSystems() {
+  static const Choices<UnitSystem> c{{"thermal", UnitSystem::Thermal}, {"si", UnitSystem::SI}};
+  return c;
+}
+
+/// units: si: the Debye length lambda_D = sqrt(eps k_B T / (2 z^2 e^2 N_A c)), the thermal voltage
+/// k_B T / z e and the permittivity eps_r eps_0 from the electrolyte's keys (CODATA 2018 constants).
+inline void readElectrolyte(const Teuchos::ParameterList& salt, ElectrokineticSettings& s) {
+  constexpr double e = 1.602176634e-19, kB = 1.380649e-23, NA = 6.02214076e23, eps0 = 8.8541878128e-12;
+  const double c = salt.get<double>("concentration"), T = salt.get<double>("temperature"), er = salt.get<double>("relative_permittivity");
+  const int z = salt.get<int>("valence");
+  require(c > 0.0 && std::isfinite(c), "electrokinetics.electrolyte.concentration must be > 0 (mol/m^3), got " + std::to_string(c));
+  require(T > 0.0 && std::isfinite(T), "electrokinetics.electrolyte.temperature must be > 0 (K)");
+  require(z >= 1 && z <= 4, "electrokinetics.electrolyte.valence must be 1 ... 4");
+  require(er > 0.0 && std::isfinite(er), "electrokinetics.electrolyte.relative_permittivity must be > 0");
+  s.permittivity = er * eps0;
+  s.thermal_voltage = kB * T / (z * e);
+  s.pb.debye_length = std::sqrt(s.permittivity * kB * T / (2.0 * z * z * e * e * NA * c));
+  s.si = true;
+}
+
 enum class ZetaPattern { None, Cosine, Square };
 inline const Choices<ZetaPattern>& zetaPatterns() {
   static const Choices<ZetaPattern> c{{"none", ZetaPattern::None}, {"cosine", ZetaPattern::Cosine}, {"square", ZetaPattern::Square}};
   return c;
 }
 
-/// electrokinetics.zeta.pattern and its amplitude, wavelength and the upper wall's shift.
-inline void readZetaPattern(const Teuchos::ParameterList& z, bool charged, ElectrokineticSettings& s) {
+/// electrokinetics.zeta.pattern and its amplitude (times to_thermal: in thermal voltages), wavelength and the upper wall's shift.
+inline void readZetaPattern(const Teuchos::ParameterList& z, bool charged, double to_thermal, ElectrokineticSettings& s) {
   ZetaPattern pattern = ZetaPattern::None;
   try {
     pattern = choose("electrokinetics.zeta.pattern", z.get<std::string>("pattern"), zetaPatterns());
@@ -60,7 +91,7 @@ inline void readZetaPattern(const Teuchos::ParameterList& z, bool charged, Elect
   }
   if (pattern == ZetaPattern::None) return;
   require(!charged, "electrokinetics.zeta.pattern is for walls: zeta (a charge pattern is not supported)");
-  const double amplitude = z.get<double>("amplitude"), wavelength = z.get<double>("wavelength"), shift = z.get<double>("upper_shift");
+  const double amplitude = z.get<double>("amplitude") * to_thermal, wavelength = z.get<double>("wavelength"), shift = z.get<double>("upper_shift");
   require(std::isfinite(amplitude) && std::abs(amplitude) <= 40.0, "electrokinetics.zeta.amplitude must be finite, |amplitude| <= 40 thermal voltages");
   require(wavelength > 0.0 && std::isfinite(wavelength), "electrokinetics.zeta.wavelength must be > 0 (length)");
   require(std::isfinite(shift), "electrokinetics.zeta.upper_shift must be finite (wavelengths)");
@@ -83,8 +114,9 @@ inline void requirePatternFits(const ElectrokineticSettings& s, double length) {
 inline ElectrokineticSettings readElectrokinetics(const Teuchos::ParameterList& d) {
   const auto& e = d.sublist("electrokinetics");
   ElectrokineticSettings s;
-  bool charged = false;
+  bool charged = false, si = false;
   try {
+    si = choose("electrokinetics.units", e.get<std::string>("units"), unitSystems()) == UnitSystem::SI;
     charged = choose("electrokinetics.walls", e.get<std::string>("walls"), wallCharges()) == WallCharge::Charge;
     s.pb.linear = choose("electrokinetics.model", e.get<std::string>("model"), pbModels()) == PbModelKind::DebyeHuckel;
     s.solver = d.sublist("solver").sublist("potential");
@@ -92,12 +124,18 @@ inline ElectrokineticSettings readElectrokinetics(const Teuchos::ParameterList& 
   } catch (const std::invalid_argument& x) {
     throw DeckError(x.what());
   }
-  s.pb.debye_length = e.get<double>("debye_length");
-  require(s.pb.debye_length > 0.0 && std::isfinite(s.pb.debye_length), "electrokinetics.debye_length must be > 0 (length)");
+  if (si) {
+    readElectrolyte(e.sublist("electrolyte"), s);
+  } else {
+    s.pb.debye_length = e.get<double>("debye_length");
+    require(s.pb.debye_length > 0.0 && std::isfinite(s.pb.debye_length), "electrokinetics.debye_length must be > 0 (length)");
+  }
   for (int side = 0; side < 2; ++side) {
     const char* name = side ? "upper" : "lower";
-    const double zeta = e.sublist("zeta").isParameter(name) ? e.sublist("zeta").get<double>(name) : 0.0;
-    const double charge = e.sublist("charge").isParameter(name) ? e.sublist("charge").get<double>(name) : 0.0;
+    // si: volts and C/m^2 to thermal voltages and units of eps k_B T / (z e lambda_D)
+    const double to_thermal = si ? 1.0 / s.thermal_voltage : 1.0, to_charge = si ? s.pb.debye_length / (s.permittivity * s.thermal_voltage) : 1.0;
+    const double zeta = (e.sublist("zeta").isParameter(name) ? e.sublist("zeta").get<double>(name) : 0.0) * to_thermal;
+    const double charge = (e.sublist("charge").isParameter(name) ? e.sublist("charge").get<double>(name) : 0.0) * to_charge;
     require(std::isfinite(zeta) && std::abs(zeta) <= 40.0,
             std::string("electrokinetics.zeta.") + name + " must be finite, |zeta| <= 40 thermal voltages (1 V at room temperature)");
     require(std::isfinite(charge) && std::abs(charge) <= 1e6, std::string("electrokinetics.charge.") + name + " must be finite, |sigma| <= 1e6");
@@ -106,7 +144,7 @@ inline ElectrokineticSettings readElectrokinetics(const Teuchos::ParameterList& 
     s.wall.base[side] = charged ? -charge / s.pb.debye_length : zeta;
   }
   s.pb.walls = charged ? ScalarWall::Neumann : ScalarWall::Dirichlet;
-  readZetaPattern(e.sublist("zeta"), charged, s);
+  readZetaPattern(e.sublist("zeta"), charged, si ? 1.0 / s.thermal_voltage : 1.0, s);
   s.pb.newton_tolerance = e.sublist("newton").get<double>("tolerance");
   s.pb.newton_max_iterations = e.sublist("newton").get<int>("max_iterations");
   require(s.pb.newton_tolerance > 0.0, "electrokinetics.newton.tolerance must be > 0 (thermal voltages)");
@@ -119,19 +157,52 @@ inline void electroosmosisParameters(Teuchos::ParameterList& p, double field_x) 
   Teuchos::ParameterList& e = p.sublist("electrokinetics");
   e.sublist("field").set("x", field_x, "applied electric field E along x (potential units per length; uniform)");
   e.sublist("field").set("y", 0.0, "applied electric field E along y");
-  e.set("permittivity", 1.0, "permittivity eps of the electrolyte (> 0; the Helmholtz-Smoluchowski velocity is -eps zeta E / mu)");
-  e.set("thermal_voltage", 1.0, "k_B T / z e in the deck's potential units (> 0; 1: potentials in thermal voltages; 0.025693 V for z = 1 at 25 C)");
+  e.set("permittivity", 1.0, "units: thermal: permittivity eps of the electrolyte (> 0; the Helmholtz-Smoluchowski velocity is -eps zeta E / mu)");
+  e.set("thermal_voltage", 1.0, "units: thermal: k_B T / z e in the deck's potential units (> 0; 1: potentials in thermal voltages)");
 }
 
 inline void readElectroosmosis(const Teuchos::ParameterList& d, ElectrokineticSettings& s) {
   const auto& e = d.sublist("electrokinetics");
   s.field[0] = e.sublist("field").get<double>("x");
   s.field[1] = e.sublist("field").get<double>("y");
-  s.permittivity = e.get<double>("permittivity");
-  s.thermal_voltage = e.get<double>("thermal_voltage");
+  if (!s.si) {  // si: from the electrolyte
+    s.permittivity = e.get<double>("permittivity");
+    s.thermal_voltage = e.get<double>("thermal_voltage");
+  }
   require(std::isfinite(s.field[0]) && std::isfinite(s.field[1]), "electrokinetics.field.x and .y must be finite");
   require(s.permittivity > 0.0 && std::isfinite(s.permittivity), "electrokinetics.permittivity must be > 0");
   require(s.thermal_voltage > 0.0 && std::isfinite(s.thermal_voltage), "electrokinetics.thermal_voltage must be > 0");
+}
+
+/// A passive species (src/PassiveSpecies.hpp): two streams meeting across y (species.*, solver.species).
+inline void speciesParameters(Teuchos::ParameterList& p, double diffusivity) {
+  Teuchos::ParameterList& c = p.sublist("species");
+  c.set("diffusivity", diffusivity, "diffusivity D of the passive species (length^2/time, > 0)");
+  c.set("interface", 0.5, "the two streams (c = 0 below, 1 above) meet at this height, in channel widths (0 to 1)");
+  c.set("interface_width", 2.0, "over this width (tanh profile), in spacings (> 0)");
+  p.sublist("solver").set("species", systemSolverDefaults("GMRES", 30), "the species' advection-diffusion systems: solver, preconditioner, Belos, MueLu");
+}
+
+inline SpeciesSettings readSpecies(const Teuchos::ParameterList& d, const FlowSettings& s, double width, double dx) {
+  const auto& c = d.sublist("species");
+  SpeciesSettings sp;
+  sp.diffusivity = c.get<double>("diffusivity");
+  sp.interface = c.get<double>("interface") * width;
+  sp.width = c.get<double>("interface_width") * dx;
+  require(sp.diffusivity > 0.0 && std::isfinite(sp.diffusivity), "species.diffusivity must be > 0 (length^2/time)");
+  require(c.get<double>("interface") > 0.0 && c.get<double>("interface") < 1.0, "species.interface must be in (0, 1) channel widths");
+  require(sp.width > 0.0 && std::isfinite(sp.width), "species.interface_width must be > 0 spacings");
+  require(s.motion == Motion::Fixed, "species: a passive species needs particles.move: fixed (the Eulerian form; its concentration does not yet travel "
+                                     "with moving particles between ranks)");
+  sp.theta = s.theta;
+  sp.time_end = s.time_end;
+  sp.solver = d.sublist("solver").sublist("species");
+  try {
+    systemSettings("species", sp.solver);
+  } catch (const std::invalid_argument& x) {
+    throw DeckError(x.what());
+  }
+  return sp;
 }
 
 }  // namespace Isph

@@ -6,6 +6,8 @@
 // exact for electrokinetics.model debye_huckel; in the thin-layer limit the core moves at the
 // Helmholtz-Smoluchowski velocity -eps zeta E / mu. eof_patterned_2d: walls of zeta_0 cos(k x),
 // whose slip drives recirculating cells (Ajdari), against the thin-layer Stokes solution.
+// mixing_channel_2d: alternating patches, opposite across the channel, stir two streams of a
+// passive species (src/PassiveSpecies.hpp).
 #include "../FlowScene.hpp"
 #include "../pieces/ExactReference.hpp"
 #include "../pieces/WalledBox.hpp"
@@ -13,6 +15,7 @@
 #include <kernels/BandError.hpp>
 #include <kernels/SlabSums.hpp>
 #include <references/DoubleLayers.hpp>
+#include <algorithm>
 
 namespace Isph {
 
@@ -134,6 +137,45 @@ std::unique_ptr<Scene> makeEofPatternedScene() {
               : std::make_unique<NoReference<2>>("none: Ajdari's cells need a cosine pattern of zero base on both walls in phase, and field.y = 0",
                                                  "no exact profile for this setting");
     c.reference = sl.box->addDeckSolids(d, std::move(reference));
+    c.geometry = std::move(sl.box);
+    return c;
+  };
+  return makeFlowScene(std::move(spec));
+}
+
+std::unique_ptr<Scene> makeMixingChannelScene() {
+  FlowSceneSpec<2> spec{"mixing_channel_2d",
+                        "2D electrokinetic mixing: walls of alternating zeta patches (opposite across the channel) in a field stir two streams of "
+                        "a passive species; mixing index against time",
+                        Boundaries::Walled};
+  spec.resolution_unit = "particles across the channel";
+  spec.keys = [](Teuchos::ParameterList& p) {
+    slitKeys(p, 4.0, 2.0, "periodic length along the walls, in widths (a whole number of pattern wavelengths)");
+    p.sublist("particles").set("move", std::string("fixed"));  // the Eulerian form: the species' advection in its rows
+    p.sublist("time").set("cfl", 0.5);
+    electrokineticParameters(p, 0.05, 0.0, true, 0.0);
+    Teuchos::ParameterList& z = p.sublist("electrokinetics").sublist("zeta");
+    z.set("pattern", std::string("square"));
+    z.set("amplitude", -1.0);
+    z.set("wavelength", 1.0);
+    z.set("upper_shift", 0.5);
+    electroosmosisParameters(p, 1.0);
+    speciesParameters(p, 0.01);
+  };
+  spec.build = [](FlowSettings& s, const Teuchos::ParameterList& d, MPI_Comm) {
+    Slit sl = slit(s, d);
+    FlowCase<2> c;
+    const ElectrokineticSettings& ek = sl.ek;
+    const double slip = std::abs(ek.permittivity * ek.thermal_voltage * ek.field[0] / (s.density * s.viscosity)) *
+                        std::max({std::abs(ek.zeta[0]) + std::abs(ek.wall.amplitude[0]), std::abs(ek.zeta[1]) + std::abs(ek.wall.amplitude[1])});
+    require(slip > 0.0, "nothing drives the flow: set electrokinetics.field.x and a wall zeta (amplitude or base)");
+    c.speed = slip;
+    c.reynolds = c.speed * sl.H / s.viscosity;
+    c.energy = EnergyKind::Driven;
+    c.electrokinetics = ek;
+    c.species = readSpecies(d, s, sl.H, sl.box->spacing());
+    c.reference = sl.box->addDeckSolids(
+        d, std::make_unique<NoReference<2>>("none: the mixing index is the result (species.mixing_index)", "no exact field for the stirred channel"));
     c.geometry = std::move(sl.box);
     return c;
   };

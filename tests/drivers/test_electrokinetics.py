@@ -15,11 +15,15 @@ pb_wall_1d:
     corrections at the linear solver's tolerance
   - 2 and 4 ranks give the one-rank potential (error equal to 1e-8 relative)
   - a Newton that cannot converge in its iterations is a failure (exit 1, the report says why)
-  - bad input exits 2 naming the key
+  - units: si: 1 mM of a 1:1 salt at 25 C has lambda_D = 9.62 nm; the zeta = 4 layer given in
+    volts and metres has the thermal-unit run's error (1e-6)
+  - bad input exits 2 naming the key (a zero Debye length, a negative concentration, ...)
+  - a scene without the pieces reports no electrokinetics or species section, their phases 0
 eof_channel_2d (fixed particles, backward Euler at CFL 2 to the steady state, unless said):
   - kappa H = 10 at 20, 40, 80 across: order >= 1.8, relative L2 error < 1% at 40 across; the
     same with Lagrangian particles (the deck as shipped: the layer's potential solved every step)
-  - electro-osmotic plus pressure-driven flow (body force): error < 1% at 40 across
+  - electro-osmotic plus pressure-driven flow (body force): error < 1% at 40 across; the same
+    slit in SI units (1 um, 0.01 mM, -25.7 mV, 100 V/cm): eps zeta E / mu and error < 1%
   - thin layers (kappa H = 50, 2 particles per Debye length): the core's mean velocity within
     0.1% of the Helmholtz-Smoluchowski velocity, the profile within 1%
   - 2 and 4 ranks give the one-rank error (1e-8 relative); Lagrangian on 2 ranks (1e-6: Newton
@@ -29,6 +33,10 @@ eof_patterned_2d (zeta = -cos(pi x) on both walls, Stokes cells, as shipped: kap
     measured), on 1 and 2 ranks alike (1e-8); the leading order's error halves with lambda
     (kappa H = 25 -> 50: first order in lambda, the thin-layer limit)
   - a wavelength that does not tile the periodic length exits 2 naming the key
+mixing_channel_2d (alternating patches, opposite across the channel; a passive species, to t = 2):
+  - the species' mass is conserved (zero-flux walls: relative change < 1e-5), the mixing index
+    grows monotonically in time and with the field (E = 0.5 < 1), on 1, 2 and 4 ranks alike (1e-8)
+  - a species with moving particles, or a negative diffusivity, exits 2 naming the key
 """
 import math, os, sys
 from flowtest import check, finish, order, run
@@ -98,6 +106,23 @@ for np in (2, 4):
     diff = abs(base[np] - base[None]) / base[None]
     check(diff < 1e-8, f"{np} ranks: error {base[np]:.10e} vs one rank {base[None]:.10e} (relative {diff:.1e} < 1e-8)")
 
+# SI units: 1 mM of a 1:1 salt in water at 25 C has lambda_D = 9.62 nm (0.304 nm / sqrt(I / M));
+# the same layer in SI (zeta = 4 k_B T / e in volts, a strip of 20 lambda_D in metres) gives the
+# thermal-unit run's error
+kT_e = 1.380649e-23 * 298.15 / 1.602176634e-19
+code, r, err = run(isph, deck, ["electrokinetics.units=si", "electrokinetics.electrolyte.concentration=1"])
+check(code == 0 and r is not None and abs(r["debye_length"] - 9.62e-9) < 0.01 * 9.62e-9 and abs(r["thermal_voltage"] - kT_e) < 1e-12,
+      f"units si, 1 mM: Debye length {r['debye_length'] if r else float('nan'):.4e} m (9.62e-9 within 1%), thermal voltage {r['thermal_voltage'] if r else 0:.6f} V")
+if r:
+    lam = r["debye_length"]
+    code, r2, err = run(isph, deck, ["electrokinetics.units=si", "electrokinetics.electrolyte.concentration=1", f"strip.height={20 * lam!r}",
+                                     f"electrokinetics.zeta.lower={4 * kT_e!r}"])
+    ok = code == 0 and r2 is not None and r2["valid"]
+    d = abs(r2["error"]["potential_l2_relative"] - base[None]) / base[None] if ok else float("nan")
+    check(ok and d < 1e-6, f"units si: the zeta = 4 layer in metres and volts has the thermal-unit error ({d:.1e} relative) {err[-200:] if not ok else ''}")
+code, _, err = run(isph, deck, ["electrokinetics.units=si", "electrokinetics.electrolyte.concentration=-1"])
+check(code == 2 and "electrokinetics.electrolyte.concentration must be > 0" in err, f"a negative concentration: exit {code} (2) {err[-200:]}")
+
 code, r, err = run(isph, deck, ["resolution=40", "electrokinetics.zeta.lower=8", "electrokinetics.newton.max_iterations=2"])
 check(code == 1 and r is not None and not r["valid"] and "did not converge" in r["newton"].get("failure", ""),
       f"a Newton short of iterations fails (exit {code}): {r['newton'].get('failure', '') if r else err[-200:]}")
@@ -140,6 +165,13 @@ if e:
     core = e["core_velocity"] / e["slip_velocity"]
     check(abs(core - 1.0) < 1e-3 and e["velocity_rms_relative"] < 0.01,
           f"thin layers: core velocity {core:.6f} of Helmholtz-Smoluchowski's (within 0.1%), profile error {e['velocity_rms_relative']:.3e} < 1%")
+# SI: 0.01 mM of a 1:1 salt in water (lambda_D = 96 nm) in a 1 um slit (kappa H = 10.4), zeta = -25.69 mV, E = 100 V/cm
+si = ["electrokinetics.units=si", "electrokinetics.electrolyte.concentration=0.01", "channel.width=1e-6", "fluid.viscosity=8.93e-7", "fluid.density=997",
+      "electrokinetics.zeta.lower=-0.025693", "electrokinetics.zeta.upper=-0.025693", "electrokinetics.field.x=1e4", "time.end=1.5e-6", "time.dt=5e-8"]
+e = flow(steady[:2] + ["time.theta=1"] + si, label="SI, 1 um slit")
+hs = 78.5 * 8.8541878128e-12 * 0.025693 * 1e4 / (8.93e-7 * 997)
+check(e is not None and abs(e["slip_velocity"] - hs) < 1e-6 * hs and e["velocity_rms_relative"] < 0.01,
+      f"SI slit: Helmholtz-Smoluchowski {e['slip_velocity'] if e else 0:.6e} m/s = eps zeta E / mu {hs:.6e}, profile error < 1%")
 for np in (2, 4):
     e = flow(steady, np=np, label="40 across")
     diff = abs(e["velocity_rms_relative"] - eo[40]) / eo[40] if e else float("nan")
@@ -174,4 +206,34 @@ if (0.02, 2) in cells and (0.02, None) in cells:
     check(abs(a - b) / b < 1e-8, f"cells on 2 ranks: {a:.10e} vs {b:.10e}")
 code, _, err = run(isph, patterned, ["electrokinetics.zeta.wavelength=0.7"])
 check(code == 2 and "electrokinetics.zeta.wavelength" in err, f"a wavelength that does not tile the length: exit {code} (2) {err[-200:]}")
+mixing = os.path.join(scenes, "mixing_channel_2d.yaml")
+mix = {}
+for E, np in ((1.0, None), (0.5, None), (1.0, 2), (1.0, 4)):
+    code, r, err = run(isph, mixing, ["progress.every=0", "time.end=2", f"electrokinetics.field.x={E}"], np=np)
+    ok = code == 0 and r is not None and r["valid"]
+    check(ok, f"mixing_channel_2d E = {E}{f' on {np} ranks' if np else ''} runs {err[-300:] if not ok else ''}")
+    if not ok:
+        continue
+    sp = r["species"]
+    mix[(E, np)] = sp["mixing_index"]
+    hist = [sp["history"][k]["mixing_index"] for k in sorted(sp["history"], key=int)]
+    print(f"  mixing E = {E}{f', {np} ranks' if np else ''}: index {sp['mixing_index']:.6f} (history {', '.join(f'{m:.3f}' for m in hist)}), "
+          f"mass change {sp['mass_relative_change']:.1e}, species iterations {sp['iterations']['mean']:.1f}, {r['time']['total_s']:.1f} s")
+    if np is None:
+        check(abs(sp["mass_relative_change"]) < 1e-5, f"mixing E = {E}: the species' mass is conserved ({sp['mass_relative_change']:.1e})")
+        check(all(b > a for a, b in zip(hist, hist[1:])), f"mixing E = {E}: the index grows in time")
+if (1.0, None) in mix and (0.5, None) in mix:
+    check(mix[(1.0, None)] > mix[(0.5, None)], f"a stronger field mixes more: {mix[(1.0, None)]:.3f} (E = 1) > {mix[(0.5, None)]:.3f} (E = 0.5)")
+for np in (2, 4):
+    if (1.0, np) in mix and (1.0, None) in mix:
+        d = abs(mix[(1.0, np)] - mix[(1.0, None)]) / mix[(1.0, None)]
+        check(d < 1e-8, f"mixing on {np} ranks: {mix[(1.0, np)]:.12f} vs {mix[(1.0, None)]:.12f} ({d:.1e} < 1e-8)")
+for sets, says in ((["particles.move=lagrangian"], "species: a passive species needs particles.move: fixed"),
+                   (["species.diffusivity=-1"], "species.diffusivity must be > 0")):
+    code, _, err = run(isph, mixing, sets)
+    check(code == 2 and says in err, f"mixing {sets[0]}: exit {code} (2), says '{says}' {'' if says in err else err[-200:]}")
+code, r, err = run(isph, os.path.join(scenes, "poiseuille_2d.yaml"), ["progress.every=0", "time.end=0.05", "resolution=20"])
+ph = r["time"]["phases"] if r else {}
+check(code == 0 and "electrokinetics" not in r and "species" not in r and ph["electrokinetics"]["max"] == 0.0 and ph["species"]["max"] == 0.0,
+      "a scene without the pieces: no electrokinetics or species section, their phases 0")
 finish("electrokinetics")

@@ -12,7 +12,9 @@
 #include <kernels/NeighborList.hpp>
 #include <kernels/ParticleShift.hpp>
 #include <kernels/PoissonBoltzmann.hpp>
+#include <kernels/ScalarTransport.hpp>
 #include <kernels/ScalarWallRows.hpp>
+#include <kernels/ConvectionRows.hpp>
 #include <kernels/Volume.hpp>
 #include <kernels/WallDistance.hpp>
 #include <kernels/WallRows.hpp>
@@ -352,4 +354,47 @@ TYPED_TEST(WallTest, PoissonBoltzmannNewtonSystemAtAnExactLinearProfile) {
   EXPECT_LT(worst_f, 1e-7) << "F = lap psi - kappa^2 sinh psi with lap psi = 0";
   EXPECT_LT(worst_j, 1e-12) << "J = -a + kappa^2 cosh(psi) on the diagonal";
   EXPECT_NEAR(sum, expected, 1e-6 * expected) << "the returned sum of F^2";
+}
+
+TYPED_TEST(WallTest, SpeciesThetaSystemKeepsConstantsBetweenZeroFluxWalls) {
+  using Mem = typename TypeParam::memory_space;
+  Channel<TypeParam> c(16, 0.3, 0.0, -1.0, 0.0, -1.0);
+  TypeParam space;
+  const WallMirror mirror{0.25 * c.dx, true};
+  const size_t nnz = c.list.numPairs();
+  ScalarView<Mem> rows("Isph::Test::rows", nnz), known("Isph::Test::known", c.n_fluid), zero("Isph::Test::zero", c.total), values("Isph::Test::A", nnz);
+  ScalarView<Mem> conc("Isph::Test::c", c.total);
+  Kokkos::deep_copy(conc, 0.7);
+  MultiColumnView<Mem> rhs("Isph::Test::rhs", c.n_fluid, 1);
+  laplacianCoefficients(space, c.nb, c.w, ConstScalarView<Mem>(c.volume), ConstTensorView<2, Mem>(c.G), ConstTensorView<2, Mem>(c.L), rows);
+  addConvectionRows(space, c.nb, c.w, ConstScalarView<Mem>(c.volume), ConstTensorView<2, Mem>(c.G), ConstPointView<2, Mem>(c.u), -10.0, rows);
+  foldScalarWalls(space, c.nb, c.n_fluid, mirror, ScalarWall::Neumann, Kokkos::View<const int*, Mem>(c.kind), ConstScalarView<Mem>(c.depth),
+                  ConstPointView<2, Mem>(c.normal), ConstScalarView<Mem>(zero), rows, known);
+  auto off = IsphTest::toHost(c.list.offset);
+  auto idx = IsphTest::toHost(c.list.index);
+  Kokkos::View<size_t*, Mem> diag("Isph::Test::diag", c.n_fluid);
+  auto hd = Kokkos::create_mirror_view(diag);
+  for (int i = 0; i < c.n_fluid; ++i)
+    for (size_t k = off(i); k < off(i + 1); ++k)
+      if (idx(k) == i) hd(i) = k;
+  Kokkos::deep_copy(diag, hd);
+  scalarThetaSystem(space, c.nb, c.n_fluid, 0.3, 0.2, Kokkos::View<const size_t*, Mem>(diag), ConstScalarView<Mem>(rows), ConstScalarView<Mem>(conc), values,
+                    rhs);
+  auto hv = IsphTest::toHost(values);
+  auto hr = IsphTest::toHost(rhs);
+  double worst_rhs = 0.0, worst_row = 0.0;
+  for (int i = 0; i < c.n_fluid; ++i) {
+    double row = 0.0;
+    for (size_t k = off(i); k < off(i + 1); ++k) row += hv(k) * 0.7;
+    worst_rhs = std::max(worst_rhs, std::abs(hr(i, 0) - 0.7));
+    worst_row = std::max(worst_row, std::abs(row - 0.7));
+  }
+  EXPECT_LT(worst_rhs, 1e-10) << "the explicit part of a constant: A c = 0 (diffusion and advection of a constant, zero-flux walls)";
+  EXPECT_LT(worst_row, 1e-10) << "(I - theta dt A) c = c for a constant";
+  ScalarView<Mem> V("Isph::Test::V1", c.n_fluid);
+  Kokkos::deep_copy(V, 2.0);
+  const MixingSums m = mixingSums(space, c.n_fluid, ConstScalarView<Mem>(V), ConstScalarView<Mem>(conc));
+  EXPECT_NEAR(m.volume, 2.0 * c.n_fluid, 1e-9);
+  EXPECT_NEAR(m.vc, 1.4 * c.n_fluid, 1e-9);
+  EXPECT_NEAR(m.vc2, 0.98 * c.n_fluid, 1e-9);
 }
