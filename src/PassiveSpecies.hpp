@@ -8,6 +8,7 @@
 #include "PoissonBoltzmann.hpp"  // foldScalarWalls, ScalarSystem
 #include "SpeciesSettings.hpp"
 #include "StepPhysics.hpp"
+#include <kernels/FieldCopy.hpp>
 #include <kernels/ScalarTransport.hpp>
 #include <cmath>
 #include <utility>
@@ -62,7 +63,7 @@ public:
       sigma0_ = sigma(m);
       history_.emplace_back(0.0, 0.0);
     }
-    Kokkos::deep_copy(space, rows_, laplacian_);
+    copyValues(space, laplacian_, rows_);
     disc.addConvection(P, P.u, -1.0 / s_.diffusivity, rows_);  // lap - (u / D) . grad
     foldScalarWalls(space, disc.neighborhood(), nf, disc.mirror(), ScalarWall::Neumann, Kokkos::View<const int*, MemSpace>(P.kind),
                     ConstScalarView<MemSpace>(P.depth), ConstPointView<Dim, MemSpace>(P.normal), ConstScalarView<MemSpace>(zero_), rows_, known_);

@@ -50,7 +50,8 @@ public:
     pattern_ = p;
     system_.setPattern(p);
     const size_t nnz = p.entries.extent(0);
-    if (rows_.extent(0) < nnz) rows_ = ScalarView<MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::PoissonBoltzmann::rows"), nnz);
+    if (rows_.extent(0) < nnz)  // with room: the pairs' count varies from step to step
+      rows_ = ScalarView<MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::PoissonBoltzmann::rows"), nnz + nnz / 16);
     if (static_cast<int>(known_.extent(0)) < p.n_rows) {
       known_ = ScalarView<MemSpace>("Isph::PoissonBoltzmann::known", p.n_rows);
       F_ = ColumnsView("Isph::PoissonBoltzmann::F", p.n_rows, 1);
@@ -85,7 +86,7 @@ public:
         break;
       }
       system_.filled();
-      Kokkos::deep_copy(space, delta_, 0.0);
+      zeroColumn(delta_);
       const SolveStats ls = system_.solve(F_, delta_);
       st.linear_iterations += ls.iterations;
       if (!ls.converged) {
@@ -110,6 +111,11 @@ private:
                               ConstScalarView<MemSpace>(rows_), ConstScalarView<MemSpace>(known_), ConstScalarView<MemSpace>(psi), values, F_);
     MPI_Allreduce(MPI_IN_PLACE, &s, 1, MPI_DOUBLE, MPI_SUM, comm_);
     return std::sqrt(s);
+  }
+  /// x = 0 (a kernel: no deep copy in the step).
+  static void zeroColumn(const ColumnsView& x) {
+    Kokkos::parallel_for(
+        "Isph::PoissonBoltzmann::zero", Kokkos::RangePolicy<ExecSpace>(0, x.extent(0)), KOKKOS_LAMBDA(int i) { x(i, 0) = 0.0; });
   }
   /// The boundary particles' psi: their wall values (what the mirror meets; for output).
   static void copyBoundaryValues(const Particles<Dim>& P, const ScalarView<MemSpace>& wall, const ScalarView<MemSpace>& psi) {

@@ -11,6 +11,7 @@ struct ScalarSystem::Impl {
   Teuchos::RCP<const Teuchos::Comm<int>> tcomm;
   Maps maps;
   Teuchos::RCP<mv_t> coordinates;
+  matrix_t::local_matrix_device_type::values_type storage;  ///< the matrix's values, with room: reused from pattern to pattern
   System system;
   Impl(MPI_Comm c, const std::string& name, const Teuchos::ParameterList& p) : tcomm(Teuchos::rcp(new Teuchos::MpiComm<int>(c))), system(name, p) {}
 };
@@ -34,8 +35,12 @@ void ScalarSystem::setColumns(const MatrixColumns& columns, const ColumnsView& c
 
 void ScalarSystem::setPattern(const MatrixPattern& pattern) {
   using values_t = matrix_t::local_matrix_device_type::values_type;
-  impl_->system.setMatrix(makeGraph(pattern, impl_->maps),
-                          values_t(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::ScalarSystem::values"), pattern.entries.extent(0)));
+  Impl& I = *impl_;
+  const size_t nnz = pattern.entries.extent(0);
+  I.system.A = Teuchos::null;                               // the last matrix lets go of the storage first
+  if (I.storage.extent(0) < nnz || I.system.holdsMatrix())  // a kept preconditioner holds the last matrix
+    I.storage = values_t(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::ScalarSystem::values"), nnz + nnz / 16);
+  I.system.setMatrix(makeGraph(pattern, I.maps), values_t(Kokkos::subview(I.storage, Kokkos::make_pair(size_t(0), nnz))));
 }
 
 Kokkos::View<double*, MemSpace> ScalarSystem::values() {

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <kernels/WendlandC2.hpp>
 #include <references/AnalyticFlows.hpp>
+#include <src/ElectrokineticForce.hpp>
+#include <src/PassiveSpecies.hpp>
 #include <src/ProjectionSolver.hpp>
 #include <src/WalledLattice.hpp>
 #include <map>
@@ -145,8 +147,10 @@ TEST(StepHygiene, AleParticles) {
 }
 
 /// A channel with a moving wall (the wall rows, the mirror, the Neumann rows), Lagrangian and with
-/// fixed particles (the advection rows).
-void walledChannel(bool move) {
+/// fixed particles (the advection rows); with `pieces`, the electrokinetics piece (its double
+/// layer solved in every step of moving particles) and, for fixed particles, a passive species
+/// (its advection-diffusion solve in every step).
+void walledChannel(bool move, bool pieces = false) {
   const int m = 24, layers = 3;
   const double dx = 1.0 / m;
   Box<2> fluid{{0.0, 0.0}, {16 * dx, 1.0}, {true, false}};
@@ -168,7 +172,20 @@ void walledChannel(bool move) {
   s.motion = move ? Motion::Lagrangian : Motion::Fixed;
   s.wall_min_distance = 0.25 * dx;
   PhaseTimer timer(projectionPhases());
-  ProjectionSolver<2, WendlandC2<2>> solver(MPI_COMM_WORLD, box, WendlandC2<2>(1.5 * dx), s, systemParams(), systemParams(), std::move(P), timer);
+  ElectrokineticSettings ek;
+  ek.pb.debye_length = 0.1;
+  ek.wall.base = {{-1.0, -1.0}};
+  ek.zeta[0] = ek.zeta[1] = -1.0;
+  ek.field[0] = 1.0;
+  ek.solver = systemParams();
+  SpeciesSettings sp;
+  sp.solver = systemParams();
+  ElectrokineticForce<2, WendlandC2<2>> force(MPI_COMM_WORLD, ek);
+  PassiveSpecies<2, WendlandC2<2>> species(MPI_COMM_WORLD, sp);
+  PhysicsList<2, WendlandC2<2>> physics;
+  if (pieces) physics.push_back(&force);
+  if (pieces && !move) physics.push_back(&species);
+  ProjectionSolver<2, WendlandC2<2>> solver(MPI_COMM_WORLD, box, WendlandC2<2>(1.5 * dx), s, systemParams(), systemParams(), std::move(P), timer, {}, physics);
   checkTwoSteps(solver);
 }
 
@@ -177,4 +194,10 @@ TEST(StepHygiene, WalledChannelLagrangian) {
 }
 TEST(StepHygiene, WalledChannelFixedParticles) {
   walledChannel(false);
+}
+TEST(StepHygiene, ElectrokineticsLagrangian) {
+  walledChannel(true, true);
+}
+TEST(StepHygiene, ElectrokineticsAndSpeciesFixedParticles) {
+  walledChannel(false, true);
 }
