@@ -8,8 +8,7 @@
 /// Its coefficient a_k moves to the diagonal (times alpha; 1 for Neumann) and a_k times the rest
 /// to a known term, so that lap f_i = sum_k a_k f_k + known_i over fluid neighbours only. Wall
 /// rows become empty.
-#include "PairLoop.hpp"
-#include "WallMirror.hpp"
+#include "WallRows.hpp"
 
 namespace Isph {
 
@@ -25,30 +24,15 @@ void foldScalarWalls(const ExecSpace& space, const Neighborhood<Dim, typename Ex
   Kokkos::parallel_for(
       "Isph::FoldScalarWalls", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
         double b = 0.0;
-        if (i >= n_fluid) {
-          for (size_t k = nb.offset(i); k < nb.offset(i + 1); ++k) rows(k) = 0.0;
-        } else {
-          size_t diag = nb.offset(i);
-          double to_diag = 0.0;
-          for (size_t k = nb.offset(i); k < nb.offset(i + 1); ++k) {
-            const int j = nb.index(k);
-            if (j == i) diag = k;
-            if (kind(j) == 0) continue;
-            double nr = 0.0;  // n_j . (x_i - x_j)
-            for (int a = 0; a < Dim; ++a) nr += normal(j, a) * (nb.x(i, a) - nb.x(j, a));
-            const double d_i = mirror.distance(depth(i), nr, depth(j));
-            if (dirichlet) {
-              const double alpha = mirror.alpha(d_i, depth(j), -1.0);
-              to_diag += rows(k) * alpha;
-              b += rows(k) * (1.0 - alpha) * wall_value(j);
-            } else {
-              to_diag += rows(k);
-              b -= rows(k) * wall_value(j) * Math::max(d_i + depth(j), 0.0);
-            }
-            rows(k) = 0.0;
+        foldWallRow(i, nb, n_fluid, mirror, kind, depth, normal, rows, [&](double a, int j, double d_i) {
+          if (!dirichlet) {
+            b -= a * wall_value(j) * Math::max(d_i + depth(j), 0.0);
+            return 1.0;
           }
-          rows(diag) += to_diag;
-        }
+          const double alpha = mirror.alpha(d_i, depth(j), -1.0);
+          b += a * (1.0 - alpha) * wall_value(j);
+          return alpha;
+        });
         known(i) = b;
       });
 }

@@ -14,6 +14,31 @@
 
 namespace Isph {
 
+/// Row i of the fold: wall rows (i >= n_fluid) emptied; in a fluid row each wall neighbour's
+/// coefficient a_k goes to the diagonal times what on_wall(a_k, j, d_i) returns (its mirror's
+/// alpha; on_wall adds the known part), d_i = n_j . (x_i - x_j) - depth_j per the mirror.
+template <int Dim, class MemSpace, class OnWall>
+KOKKOS_INLINE_FUNCTION void foldWallRow(int i, const Neighborhood<Dim, MemSpace>& nb, int n_fluid, const WallMirror& mirror,
+                                        const Kokkos::View<const int*, MemSpace>& kind, const ConstScalarView<MemSpace>& depth,
+                                        const ConstPointView<Dim, MemSpace>& normal, const ScalarView<MemSpace>& rows, const OnWall& on_wall) {
+  if (i >= n_fluid) {
+    for (size_t k = nb.offset(i); k < nb.offset(i + 1); ++k) rows(k) = 0.0;
+    return;
+  }
+  size_t diag = nb.offset(i);
+  double to_diag = 0.0;
+  for (size_t k = nb.offset(i); k < nb.offset(i + 1); ++k) {
+    const int j = nb.index(k);
+    if (j == i) diag = k;
+    if (kind(j) == 0) continue;
+    double nr = 0.0;  // n_j . (x_i - x_j)
+    for (int a = 0; a < Dim; ++a) nr += normal(j, a) * (nb.x(i, a) - nb.x(j, a));
+    to_diag += rows(k) * on_wall(rows(k), j, mirror.distance(depth(i), nr, depth(j)));
+    rows(k) = 0.0;
+  }
+  rows(diag) += to_diag;
+}
+
 template <class ExecSpace, int Dim>
 void foldMirroredWalls(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, int n_fluid, const WallMirror& mirror,
                        const Kokkos::View<const int*, typename ExecSpace::memory_space>& kind, const ConstScalarView<typename ExecSpace::memory_space>& depth,
@@ -23,24 +48,11 @@ void foldMirroredWalls(const ExecSpace& space, const Neighborhood<Dim, typename 
   Kokkos::parallel_for(
       "Isph::FoldMirroredWalls", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
         double b[Dim] = {};
-        if (i >= n_fluid) {
-          for (size_t k = nb.offset(i); k < nb.offset(i + 1); ++k) rows(k) = 0.0;
-        } else {
-          size_t diag = nb.offset(i);
-          double to_diag = 0.0;
-          for (size_t k = nb.offset(i); k < nb.offset(i + 1); ++k) {
-            const int j = nb.index(k);
-            if (j == i) diag = k;
-            if (kind(j) == 0) continue;
-            double nr = 0.0;  // n_j . (x_i - x_j)
-            for (int a = 0; a < Dim; ++a) nr += normal(j, a) * (nb.x(i, a) - nb.x(j, a));
-            const double alpha = mirror.alpha(mirror.distance(depth(i), nr, depth(j)), depth(j), slip(j));
-            to_diag += rows(k) * alpha;
-            for (int d = 0; d < Dim; ++d) b[d] += rows(k) * (1.0 - alpha) * u_wall(j, d);
-            rows(k) = 0.0;
-          }
-          rows(diag) += to_diag;
-        }
+        foldWallRow(i, nb, n_fluid, mirror, kind, depth, normal, rows, [&](double a, int j, double d_i) {
+          const double alpha = mirror.alpha(d_i, depth(j), slip(j));
+          for (int d = 0; d < Dim; ++d) b[d] += a * (1.0 - alpha) * u_wall(j, d);
+          return alpha;
+        });
         for (int d = 0; d < Dim; ++d) known(i, d) = b[d];
       });
 }

@@ -12,6 +12,7 @@ of the velocity, the species).
 """
 import argparse, csv, glob, math, os, subprocess, sys, tempfile
 import yaml
+from runs import write_csv
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -61,10 +62,7 @@ for E in [float(e) for e in a.fields.split(",")]:
         files = sorted(glob.glob(os.path.join(out, "particles_*.h5")), key=lambda f: int(f.split("_")[-1].split(".")[0]))
         fields_file = files[-1] if files else None
 
-with open(os.path.join(a.out, "mixing_study.csv"), "w", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-    w.writeheader()
-    w.writerows(rows)
+write_csv(os.path.join(a.out, "mixing_study.csv"), rows)
 
 import matplotlib
 matplotlib.use("Agg")

@@ -17,6 +17,7 @@ A list '' skips that scene.
 """
 import argparse, csv, math, os, subprocess, sys, tempfile
 import yaml
+from runs import write_csv
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -70,10 +71,7 @@ for scene, res in scenes:
         print(f"{scene:18s} {r:4d}  error {row['error']:.4e}  {row['total_s']:8.2f} s  {row['steps']} steps", flush=True)
 
 os.makedirs(args.out, exist_ok=True)
-with open(os.path.join(args.out, "refinement.csv"), "w", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-    w.writeheader()
-    w.writerows(rows)
+write_csv(os.path.join(args.out, "refinement.csv"), rows)
 
 import matplotlib
 matplotlib.use("Agg")

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """One isph run of a deck with --set keys in a temporary output directory, for the perf/ studies:
-run_deck(isph, deck, sets, env, np=1) -> (exit code, the report's isph map or None, stderr)."""
-import os, subprocess, tempfile
+run_deck(isph, deck, sets, env, np=1) -> (exit code, the report's isph map or None, stderr);
+write_csv(path, rows): a list of dicts with the same keys as CSV."""
+import csv, os, subprocess, tempfile
 import yaml
 
 
@@ -14,3 +15,10 @@ def run_deck(isph, deck, sets, env, np=1):
         path = os.path.join(out, "report.yaml")
         rep = yaml.safe_load(open(path))["isph"] if os.path.exists(path) else None
     return p.returncode, rep, p.stderr
+
+
+def write_csv(path, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)

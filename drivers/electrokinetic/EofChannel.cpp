@@ -100,6 +100,19 @@ void slitKeys(Teuchos::ParameterList& p, double time_end, double length, const s
   p.sublist("channel").set("length", length, length_doc);
 }
 
+/// The case of a slit driven at `speed` (the electrokinetics piece on), against `reference`
+/// (unless the deck adds solids).
+FlowCase<2> slitCase(Slit& sl, const FlowSettings& s, const Teuchos::ParameterList& d, double speed, std::unique_ptr<CaseReference<2>> reference) {
+  FlowCase<2> c;
+  c.speed = speed;
+  c.reynolds = speed * sl.H / s.viscosity;
+  c.energy = EnergyKind::Driven;
+  c.electrokinetics = sl.ek;
+  c.reference = sl.box->addDeckSolids(d, std::move(reference));
+  c.geometry = std::move(sl.box);
+  return c;
+}
+
 }  // namespace
 
 std::unique_ptr<Scene> makeEofPatternedScene() {
@@ -122,23 +135,16 @@ std::unique_ptr<Scene> makeEofPatternedScene() {
   };
   spec.build = [](FlowSettings& s, const Teuchos::ParameterList& d, MPI_Comm) {
     Slit sl = slit(s, d);
-    FlowCase<2> c;
     const ElectrokineticSettings& ek = sl.ek;
     const bool exact = ek.wavelength > 0.0 && !ek.wall.square && ek.zeta[0] == 0.0 && ek.zeta[1] == 0.0 && ek.wall.phase[1] == 0.0 && ek.field[1] == 0.0;
     const AjdariCells cells{ek.wall.wavenumber, sl.H, -ek.permittivity * ek.wall.amplitude[0] * ek.thermal_voltage * ek.field[0] / (s.density * s.viscosity),
                             ek.pb.debye_length};
-    c.speed = std::max(cells.speed(), std::abs(ek.slipVelocity(s.density, s.viscosity)));
-    require(c.speed > 0.0, "nothing drives the flow: set electrokinetics.field.x and a wall zeta (amplitude or base)");
-    c.reynolds = c.speed * sl.H / s.viscosity;
-    c.energy = EnergyKind::Driven;
-    c.electrokinetics = ek;
-    std::unique_ptr<CaseReference<2>> reference =
-        exact ? std::unique_ptr<CaseReference<2>>(std::make_unique<CellsReference>(cells))
-              : std::make_unique<NoReference<2>>("none: Ajdari's cells need a cosine pattern of zero base on both walls in phase, and field.y = 0",
-                                                 "no exact profile for this setting");
-    c.reference = sl.box->addDeckSolids(d, std::move(reference));
-    c.geometry = std::move(sl.box);
-    return c;
+    const double speed = std::max(cells.speed(), std::abs(ek.slipVelocity(s.density, s.viscosity)));
+    require(speed > 0.0, "nothing drives the flow: set electrokinetics.field.x and a wall zeta (amplitude or base)");
+    return slitCase(sl, s, d, speed,
+                    exact ? std::unique_ptr<CaseReference<2>>(std::make_unique<CellsReference>(cells))
+                          : std::make_unique<NoReference<2>>("none: Ajdari's cells need a cosine pattern of zero base on both walls in phase, and field.y = 0",
+                                                             "no exact profile for this setting"));
   };
   return makeFlowScene(std::move(spec));
 }
@@ -164,19 +170,15 @@ std::unique_ptr<Scene> makeMixingChannelScene() {
   };
   spec.build = [](FlowSettings& s, const Teuchos::ParameterList& d, MPI_Comm) {
     Slit sl = slit(s, d);
-    FlowCase<2> c;
     const ElectrokineticSettings& ek = sl.ek;
     const double slip = std::abs(ek.permittivity * ek.thermal_voltage * ek.field[0] / (s.density * s.viscosity)) *
                         std::max({std::abs(ek.zeta[0]) + std::abs(ek.wall.amplitude[0]), std::abs(ek.zeta[1]) + std::abs(ek.wall.amplitude[1])});
     require(slip > 0.0, "nothing drives the flow: set electrokinetics.field.x and a wall zeta (amplitude or base)");
-    c.speed = slip;
-    c.reynolds = c.speed * sl.H / s.viscosity;
-    c.energy = EnergyKind::Driven;
-    c.electrokinetics = ek;
-    c.species = readSpecies(d, s, sl.H, sl.box->spacing());
-    c.reference = sl.box->addDeckSolids(
-        d, std::make_unique<NoReference<2>>("none: the mixing index is the result (species.mixing_index)", "no exact field for the stirred channel"));
-    c.geometry = std::move(sl.box);
+    SpeciesSettings species = readSpecies(d, s, sl.H, sl.box->spacing());
+    FlowCase<2> c =
+        slitCase(sl, s, d, slip,
+                 std::make_unique<NoReference<2>>("none: the mixing index is the result (species.mixing_index)", "no exact field for the stirred channel"));
+    c.species = species;
     return c;
   };
   return makeFlowScene(std::move(spec));
@@ -196,27 +198,20 @@ std::unique_ptr<Scene> makeEofChannelScene() {
     electroosmosisParameters(p, 1.0);
   };
   spec.build = [](FlowSettings& s, const Teuchos::ParameterList& d, MPI_Comm) {
-    FlowCase<2> c;
     Slit sl = slit(s, d);
     const ElectrokineticSettings& ek = sl.ek;
-    const double H = sl.H;
     const double F = d.sublist("flow").get<double>("body_force");
     require(std::isfinite(F), "flow.body_force must be finite");
-    c.body_force[0] = F;
-    const DebyeHuckelEof field{1.0 / ek.pb.debye_length, H, ek.slipVelocity(s.density, s.viscosity), F, s.viscosity};
+    const DebyeHuckelEof field{1.0 / ek.pb.debye_length, sl.H, ek.slipVelocity(s.density, s.viscosity), F, s.viscosity};
     require(field.speed() > 0.0, "nothing drives the flow: set electrokinetics.field.x and a wall zeta, or flow.body_force");
     const bool exact = ek.pb.linear && ek.zeta[0] == ek.zeta[1] && ek.wavelength == 0.0 && ek.field[1] == 0.0;
-    c.speed = field.speed();
-    c.reynolds = c.speed * H / s.viscosity;
-    c.energy = EnergyKind::Driven;
-    c.electrokinetics = ek;
-    std::unique_ptr<CaseReference<2>> reference =
-        exact ? std::unique_ptr<CaseReference<2>>(
-                    std::make_unique<EofReference>(field, "steady electro-osmotic (+ Poiseuille) profile of Debye-Hueckel layers (docs/REFERENCES.md §6)"))
-              : std::make_unique<NoReference<2>>("none: the Debye-Hueckel profile needs model debye_huckel, equal wall potentials and field.y = 0",
-                                                 "no exact profile for this setting");
-    c.reference = sl.box->addDeckSolids(d, std::move(reference));
-    c.geometry = std::move(sl.box);
+    FlowCase<2> c =
+        slitCase(sl, s, d, field.speed(),
+                 exact ? std::unique_ptr<CaseReference<2>>(std::make_unique<EofReference>(
+                             field, "steady electro-osmotic (+ Poiseuille) profile of Debye-Hueckel layers (docs/REFERENCES.md §6)"))
+                       : std::make_unique<NoReference<2>>("none: the Debye-Hueckel profile needs model debye_huckel, equal wall potentials and field.y = 0",
+                                                          "no exact profile for this setting"));
+    c.body_force[0] = F;
     return c;
   };
   return makeFlowScene(std::move(spec));

@@ -272,6 +272,19 @@ TYPED_TEST(WallTest, ShiftingAlongWallsHasNoNormalComponentAndIsUnchangedAwayFro
 
 namespace {
 
+/// Each fluid row's diagonal entry in the channel's list.
+template <class Space> Kokkos::View<size_t*, typename Space::memory_space> diagonalPositions(const Channel<Space>& c) {
+  auto off = IsphTest::toHost(c.list.offset);
+  auto idx = IsphTest::toHost(c.list.index);
+  Kokkos::View<size_t*, typename Space::memory_space> diag("Isph::Test::diag", c.n_fluid);
+  auto hd = Kokkos::create_mirror_view(diag);
+  for (int i = 0; i < c.n_fluid; ++i)
+    for (size_t k = off(i); k < off(i + 1); ++k)
+      if (idx(k) == i) hd(i) = k;
+  Kokkos::deep_copy(diag, hd);
+  return diag;
+}
+
 /// f = a + y through the channel; the walls' values for its Dirichlet (f at the wall) or Neumann
 /// (df/dn into the fluid) condition; returns max |sum_k a_k f_k + known| over the fluid rows
 /// (exact: the mirror reproduces linear profiles, the corrected Laplacian of one vanishes) and
@@ -330,12 +343,7 @@ TYPED_TEST(WallTest, PoissonBoltzmannNewtonSystemAtAnExactLinearProfile) {
                   ConstPointView<2, Mem>(c.normal), ConstScalarView<Mem>(psi), rows, known);
   auto off = IsphTest::toHost(c.list.offset);
   auto idx = IsphTest::toHost(c.list.index);
-  Kokkos::View<size_t*, Mem> diag("Isph::Test::diag", c.n_fluid);
-  auto hd = Kokkos::create_mirror_view(diag);
-  for (int i = 0; i < c.n_fluid; ++i)
-    for (size_t k = off(i); k < off(i + 1); ++k)
-      if (idx(k) == i) hd(i) = k;
-  Kokkos::deep_copy(diag, hd);
+  const auto diag = diagonalPositions(c);
   PbModel m;
   m.kappa2 = 4.0;
   const double sum = pbNewtonSystem(space, c.nb, c.n_fluid, m, Kokkos::View<const size_t*, Mem>(diag), ConstScalarView<Mem>(rows), ConstScalarView<Mem>(known),
@@ -372,12 +380,7 @@ TYPED_TEST(WallTest, SpeciesThetaSystemKeepsConstantsBetweenZeroFluxWalls) {
                   ConstPointView<2, Mem>(c.normal), ConstScalarView<Mem>(zero), rows, known);
   auto off = IsphTest::toHost(c.list.offset);
   auto idx = IsphTest::toHost(c.list.index);
-  Kokkos::View<size_t*, Mem> diag("Isph::Test::diag", c.n_fluid);
-  auto hd = Kokkos::create_mirror_view(diag);
-  for (int i = 0; i < c.n_fluid; ++i)
-    for (size_t k = off(i); k < off(i + 1); ++k)
-      if (idx(k) == i) hd(i) = k;
-  Kokkos::deep_copy(diag, hd);
+  const auto diag = diagonalPositions(c);
   scalarThetaSystem(space, c.nb, c.n_fluid, 0.3, 0.2, Kokkos::View<const size_t*, Mem>(diag), ConstScalarView<Mem>(rows), ConstScalarView<Mem>(conc), values,
                     rhs);
   auto hv = IsphTest::toHost(values);
