@@ -5,6 +5,7 @@
 /// common keys (drivers/FlowDeck.hpp), checks the step mode, builds the case and runs it.
 #include "FlowCase.hpp"
 #include <functional>
+#include <vector>
 #include <memory>
 
 namespace Isph {
@@ -17,6 +18,8 @@ template <int Dim> struct FlowSceneSpec {
   /// The smallest `resolution` the scene accepts, and what it counts.
   int min_resolution = 8;
   std::string resolution_unit = "particles per side";
+  /// Sublists of the scene's own passed as given (checked by the scene), besides the solvers' and the solids.
+  std::vector<std::string> free_sublists;
   /// Declares the scene's keys after `scene` (flowParameters() with its defaults, then its own).
   std::function<void(Teuchos::ParameterList&)> keys;
   /// Builds the case from the common settings (which a scene may complete, e.g. a viscosity
@@ -29,8 +32,10 @@ public:
   explicit FlowScene(FlowSceneSpec<Dim> spec) : spec_(std::move(spec)) {}
   std::string description() const override { return spec_.description; }
   std::vector<std::string> freeSublists() const override {
-    if (spec_.boundaries == Boundaries::Walled) return {"Belos", "MueLu", "solids"};
-    return {"Belos", "MueLu"};
+    std::vector<std::string> free{"Belos", "MueLu"};
+    if (spec_.boundaries == Boundaries::Walled) free.push_back("solids");
+    free.insert(free.end(), spec_.free_sublists.begin(), spec_.free_sublists.end());
+    return free;
   }
   Teuchos::ParameterList validParameters() const override {
     Teuchos::ParameterList p("isph");

@@ -10,6 +10,7 @@
 #include "../pieces/WalledBox.hpp"
 #include "ElectrokineticDeck.hpp"
 #include <kernels/ScalarError.hpp>
+#include <kernels/ScalarTransport.hpp>
 #include <references/DoubleLayers.hpp>
 #include <src/BuildInfo.hpp>
 #include <src/Migration.hpp>
@@ -42,6 +43,7 @@ StripSettings readStrip(const Teuchos::ParameterList& d) {
   require(s.height > 0.0 && std::isfinite(s.height), "strip.height must be > 0");
   require(s.length > 0.0 && std::isfinite(s.length), "strip.length must be > 0 (in heights)");
   s.ek = readElectrokinetics(d);
+  requirePatternFits(d, s.ek, std::round(s.length * s.flow.resolution) * s.height / s.flow.resolution);
   return s;
 }
 
@@ -101,11 +103,15 @@ template <class Kernel> int runStrip(MPI_Comm comm, const StripSettings& s, cons
   ScalarErrorSums all;
   MPI_Allreduce(&sums, &all, ScalarErrorSums::n, MPI_DOUBLE, MPI_SUM, comm);
   MPI_Allreduce(MPI_IN_PLACE, &largest, 1, MPI_DOUBLE, MPI_MAX, comm);
-  const double l2 = all.e2 > 0.0 ? std::sqrt(all.de2 / all.e2) : std::sqrt(all.de2);
+  const bool uniform = s.ek.wall.patches == 0 && s.ek.wavelength == 0.0;  // else no exact layer: the error is not reported
+  const double l2 = !uniform ? std::nan("") : all.e2 > 0.0 ? std::sqrt(all.de2 / all.e2) : std::sqrt(all.de2);
+  if (!uniform) largest = std::nan("");
+  MixingSums mean = mixingSums(ExecSpace(), disc.numFluid(), ConstScalarView<MemSpace>(P.volume), ConstScalarView<MemSpace>(psi));
+  MPI_Allreduce(MPI_IN_PLACE, &mean.volume, MixingSums::n, MPI_DOUBLE, MPI_SUM, comm);
   long long counts[2] = {P.n_owned, disc.numFluid()};
   MPI_Allreduce(MPI_IN_PLACE, counts, 2, MPI_LONG_LONG, MPI_SUM, comm);
   const auto phases = timer.reduce(comm);
-  const bool valid = st.converged && std::isfinite(l2);
+  const bool valid = st.converged && std::isfinite(mean.vc);
 
   YamlNode report;
   YamlNode& r = report["isph"];
@@ -127,7 +133,9 @@ template <class Kernel> int runStrip(MPI_Comm comm, const StripSettings& s, cons
   YamlNode& e = r["error"];
   e["reference"] = std::string(s.ek.pb.linear ? "Debye-Hueckel layer psi = zeta exp(-kappa y)" : "Gouy-Chapman psi = 4 artanh(tanh(zeta/4) exp(-kappa y))") +
                    (s.ek.pb.walls == ScalarWall::Neumann ? ", zeta from the charge (Grahame: sigma = 2 sinh(zeta/2))" : "");
+  if (!uniform) e["reference"] = "none: the wall has patches or a pattern (no exact layer)";
   e["potential_l2_relative"] = l2;
+  e["potential_mean"] = mean.vc / mean.volume;  // volume-weighted over the fluid
   e["potential_max"] = largest;
   YamlNode& n = r["newton"];
   n["converged"] = st.converged;
@@ -154,7 +162,7 @@ public:
   std::string description() const override {
     return "2D electric double layer of a charged wall: nonlinear Poisson-Boltzmann by Newton's method against Gouy-Chapman";
   }
-  std::vector<std::string> freeSublists() const override { return {"Belos", "MueLu"}; }
+  std::vector<std::string> freeSublists() const override { return {"Belos", "MueLu", "patches"}; }
   Teuchos::ParameterList validParameters() const override {
     Teuchos::ParameterList p("isph");
     p.set("scene", std::string("pb_wall_1d"), "scene name");

@@ -4,6 +4,7 @@
 /// a scene's defaults and read into settings, checked (DeckError naming the key). Potentials
 /// are in thermal voltages k_B T / z e, lengths in the scene's units.
 #include "../FlowDeck.hpp"
+#include "../SolidsDeck.hpp"
 #include <src/Electrokinetics.hpp>
 #include <src/SpeciesSettings.hpp>
 #include <cmath>
@@ -45,6 +46,9 @@ inline void electrokineticParameters(Teuchos::ParameterList& p, double debye_len
   z.set("amplitude", 0.0, "pattern: its amplitude, thermal voltages");
   z.set("wavelength", 1.0, "pattern: its wavelength along x (length; the periodic length must hold a whole number of them)");
   z.set("upper_shift", 0.0, "pattern: the upper wall's shifted by this many wavelengths (0.5: opposite the lower's)");
+  z.sublist("patches", false,
+            "patches of a zeta of their own over base and pattern, each a map {wall: lower|upper, from: x0, to: x1, zeta: value} (0 <= x0 < x1 <= the "
+            "periodic length; at most 8)");
   e.sublist("charge").set("lower", 0.0,
                           "walls: charge: surface charge sigma of the lower wall, in units of eps k_B T / (z e lambda_D) (Grahame: 2 sinh(zeta / 2))");
   if (with_upper) e.sublist("charge").set("upper", 0.0, "walls: charge: surface charge of the upper wall, same units");
@@ -102,8 +106,40 @@ inline void readZetaPattern(const Teuchos::ParameterList& z, bool charged, doubl
   s.wavelength = wavelength;
 }
 
-/// A patterned wall's wavelength must tile the periodic length `length` (DeckError otherwise).
-inline void requirePatternFits(const ElectrokineticSettings& s, double length) {
+/// electrokinetics.zeta.patches: each {wall, from, to, zeta} (zeta times to_thermal), within
+/// [0, length] along the wall (DeckError naming the patch's key otherwise).
+inline void readZetaPatches(const Teuchos::ParameterList& list, double to_thermal, double length, ElectrokineticSettings& s) {
+  for (auto it = list.begin(); it != list.end(); ++it) {
+    const std::string where = "electrokinetics.zeta.patches." + list.name(it);
+    require(list.entry(it).isList(), "key '" + where + "' expects a map {wall: lower|upper, from, to, zeta}");
+    const auto& l = Teuchos::getValue<Teuchos::ParameterList>(list.entry(it));
+    Detail::checkKeys(l, where, {"wall", "from", "to", "zeta"});
+    require(l.isType<std::string>("wall") && (l.get<std::string>("wall") == "lower" || l.get<std::string>("wall") == "upper"),
+            "key '" + where + ".wall' must be lower or upper");
+    WallPotential& w = s.wall;
+    require(w.patches < WallPotential::max_patches, "electrokinetics.zeta.patches: at most " + std::to_string(WallPotential::max_patches) + " patches");
+    const double from = Detail::number(l, "from", where), to = Detail::number(l, "to", where), zeta = Detail::number(l, "zeta", where) * to_thermal;
+    require(from >= 0.0 && to <= length * (1.0 + 1e-12) && from < to, "key '" + where + "': the patch [" + std::to_string(from) + ", " + std::to_string(to) +
+                                                                          ") lies outside the wall [0, " + std::to_string(length) +
+                                                                          "] along x or is empty (from < to within the periodic length)");
+    require(std::abs(zeta) <= 40.0, "key '" + where + ".zeta' must be |zeta| <= 40 thermal voltages");
+    const int k = w.patches++;
+    w.side[k] = l.get<std::string>("wall") == "upper" ? 1 : 0;
+    w.from[k] = from;
+    w.to[k] = to;
+    w.value[k] = zeta;
+  }
+  s.wall.length = length;
+}
+
+/// A patterned wall's wavelength must tile the periodic length `length`, and its patches lie
+/// on the wall (DeckError otherwise).
+inline void requirePatternFits(const Teuchos::ParameterList& d, ElectrokineticSettings& s, double length) {
+  const auto& z = d.sublist("electrokinetics").sublist("zeta");
+  if (z.isSublist("patches") && z.sublist("patches").numParams() > 0) {
+    require(s.pb.walls == ScalarWall::Dirichlet, "electrokinetics.zeta.patches are for walls: zeta");
+    readZetaPatches(z.sublist("patches"), s.si ? 1.0 / s.thermal_voltage : 1.0, length, s);
+  }
   if (s.wavelength <= 0.0) return;
   const double m = length / s.wavelength;
   require(std::abs(m - std::round(m)) < 1e-9 * std::max(1.0, m) && std::round(m) >= 1,

@@ -84,7 +84,7 @@ Slit slit(const FlowSettings& s, const Teuchos::ParameterList& d) {
   sl.length = d.sublist("channel").get<double>("length") * sl.H;
   require(sl.H > 0.0 && std::isfinite(sl.H), "channel.width must be > 0");
   require(sl.length > 0.0 && std::isfinite(sl.length), "channel.length must be > 0");
-  requirePatternFits(sl.ek, sl.length);
+  requirePatternFits(d, sl.ek, sl.length);
   const double extent[2] = {sl.length, sl.H};
   const bool walled[2] = {false, true};
   sl.box = std::make_unique<WalledBox<2>>(s, sl.H / s.resolution, extent, walled, sl.H);
@@ -121,6 +121,7 @@ std::unique_ptr<Scene> makeEofPatternedScene() {
                         "solution",
                         Boundaries::Walled};
   spec.resolution_unit = "particles across the channel";
+  spec.free_sublists = {"patches"};
   spec.keys = [](Teuchos::ParameterList& p) {
     slitKeys(p, 1.5, 2.0, "periodic length along the walls, in widths (a whole number of pattern wavelengths)");
     p.sublist("particles").set("move", std::string("fixed"));  // Stokes cells: the Eulerian form, the layer solved once
@@ -155,6 +156,7 @@ std::unique_ptr<Scene> makeMixingChannelScene() {
                         "a passive species; mixing index against time",
                         Boundaries::Walled};
   spec.resolution_unit = "particles across the channel";
+  spec.free_sublists = {"patches"};
   spec.keys = [](Teuchos::ParameterList& p) {
     slitKeys(p, 4.0, 2.0, "periodic length along the walls, in widths (a whole number of pattern wavelengths)");
     p.sublist("particles").set("move", std::string("fixed"));  // the Eulerian form: the species' advection in its rows
@@ -190,6 +192,7 @@ std::unique_ptr<Scene> makeEofChannelScene() {
                         "Debye-Hueckel profile",
                         Boundaries::Walled};
   spec.resolution_unit = "particles across the channel";
+  spec.free_sublists = {"patches"};
   spec.keys = [](Teuchos::ParameterList& p) {
     slitKeys(p, 1.5, 0.5, "periodic length along the flow, in widths (at least two kernel supports plus skin)");
     p.sublist("flow").set("body_force", 0.0, "acceleration F along the channel: a pressure-driven part (u_max = F H^2 / (8 nu))");

@@ -17,6 +17,8 @@ pb_wall_1d:
   - a Newton that cannot converge in its iterations is a failure (exit 1, the report says why)
   - units: si: 1 mM of a 1:1 salt at 25 C has lambda_D = 9.62 nm; the zeta = 4 layer given in
     volts and metres has the thermal-unit run's error (1e-6)
+  - zeta patches: one over the whole wall is the uniform wall (mean potential to 1e-12), half a
+    wall runs alike on 2 ranks; a patch off the wall, or on no wall, exits 2 naming it
   - bad input exits 2 naming the key (a zero Debye length, a negative concentration, ...)
   - a scene without the pieces reports no electrokinetics or species section, their phases 0
 eof_channel_2d (fixed particles, backward Euler at CFL 2 to the steady state, unless said):
@@ -38,7 +40,7 @@ mixing_channel_2d (alternating patches, opposite across the channel; a passive s
     grows monotonically in time and with the field (E = 0.5 < 1), on 1, 2 and 4 ranks alike (1e-8)
   - a species with moving particles, or a negative diffusivity, exits 2 naming the key
 """
-import math, os, sys
+import math, os, sys, tempfile
 from flowtest import check, finish, order, run
 
 isph, scenes = sys.argv[1], sys.argv[2]
@@ -122,6 +124,36 @@ if r:
     check(ok and d < 1e-6, f"units si: the zeta = 4 layer in metres and volts has the thermal-unit error ({d:.1e} relative) {err[-200:] if not ok else ''}")
 code, _, err = run(isph, deck, ["electrokinetics.units=si", "electrokinetics.electrolyte.concentration=-1"])
 check(code == 2 and "electrokinetics.electrolyte.concentration must be > 0" in err, f"a negative concentration: exit {code} (2) {err[-200:]}")
+
+# zeta patches (electrokinetics.zeta.patches, maps: a deck file): one over the whole wall is the
+# uniform wall; half a wall runs, on 2 ranks alike; a patch off the wall exits 2 naming it
+tmp = tempfile.mkdtemp()
+
+
+def patch_deck(name, frm, to, wall="lower"):
+    path = os.path.join(tmp, name + ".yaml")
+    with open(path, "w") as f:
+        f.write(f"isph:\n  scene: pb_wall_1d\n  resolution: 80\n  electrokinetics:\n    zeta:\n      lower: 1.0\n      patches:\n"
+                f"        a:\n          wall: {wall}\n          from: {frm}\n          to: {to}\n          zeta: 4.0\n")
+    return path
+
+
+means = {}
+for name, frm, to, np in (("whole", 0.0, 0.25, None), ("half", 0.0, 0.125, None), ("half", 0.0, 0.125, 2)):
+    code, r, err = run(isph, patch_deck(name, frm, to), [], np=np)
+    ok = code == 0 and r is not None and r["valid"]
+    check(ok, f"a zeta patch on [{frm}, {to}){f' on {np} ranks' if np else ''} runs {err[-200:] if not ok else ''}")
+    means[(name, np)] = r["error"]["potential_mean"] if ok else float("nan")
+code, r, _ = run(isph, deck, ["resolution=80", "electrokinetics.zeta.lower=4"])
+uniform4 = r["error"]["potential_mean"] if r else float("nan")
+check(abs(means[("whole", None)] - uniform4) < 1e-12 * uniform4, f"a patch of 4 over the whole wall is the uniform wall of 4: mean {means[('whole', None)]:.12f} vs {uniform4:.12f}")
+check(uniform4 > means[("half", None)] > means[("whole", None)] * 0.3, f"half a wall at 4: mean {means[('half', None)]:.6f} between")
+check(abs(means[("half", 2)] - means[("half", None)]) < 1e-10 * means[("half", None)], "half a wall at 4: 2 ranks as one")
+for name, frm, to, says in (("outside", -0.1, 0.125, "lies outside the wall"), ("past", 0.1, 0.3, "lies outside the wall")):
+    code, _, err = run(isph, patch_deck(name, frm, to), [])
+    check(code == 2 and "electrokinetics.zeta.patches.a" in err and says in err, f"a patch on [{frm}, {to}): exit {code} (2), names it {err[-200:]}")
+code, _, err = run(isph, patch_deck("middle", 0.0, 0.1, wall="middle"), [])
+check(code == 2 and "electrokinetics.zeta.patches.a.wall' must be lower or upper" in err, f"a patch on no wall: exit {code} (2) {err[-200:]}")
 
 code, r, err = run(isph, deck, ["resolution=40", "electrokinetics.zeta.lower=8", "electrokinetics.newton.max_iterations=2"])
 check(code == 1 and r is not None and not r["valid"] and "did not converge" in r["newton"].get("failure", ""),
