@@ -39,19 +39,20 @@ inline void electrokineticParameters(Teuchos::ParameterList& p, double debye_len
   salt.set("relative_permittivity", 78.5, "units: si: the solvent's relative permittivity (> 0; water at 25 C: 78.5)");
   e.set("walls", std::string("zeta"),
         "zeta (the walls' potential given: Dirichlet) or charge (their surface charge: Neumann, the potential's normal derivative -sigma / lambda_D)");
-  e.sublist("zeta").set("lower", zeta_lower, "zeta potential of the lower wall (y = 0), in thermal voltages k_B T / z e");
-  if (with_upper) e.sublist("zeta").set("upper", zeta_upper, "zeta potential of the upper wall, in thermal voltages");
+  e.sublist("zeta").set("lower", zeta_lower, "zeta potential of the lower wall (y = 0), in thermal voltages k_B T / z e (units: si: volts)");
+  if (with_upper) e.sublist("zeta").set("upper", zeta_upper, "zeta potential of the upper wall, in thermal voltages (units: si: volts)");
   Teuchos::ParameterList& z = e.sublist("zeta");
   z.set("pattern", std::string("none"), "none, cosine or square: both walls' zeta varies along x as base + amplitude * cos(2 pi x / wavelength) or its sign");
-  z.set("amplitude", 0.0, "pattern: its amplitude, thermal voltages");
+  z.set("amplitude", 0.0, "pattern: its amplitude, thermal voltages (units: si: volts)");
   z.set("wavelength", 1.0, "pattern: its wavelength along x (length; the periodic length must hold a whole number of them)");
   z.set("upper_shift", 0.0, "pattern: the upper wall's shifted by this many wavelengths (0.5: opposite the lower's)");
   z.sublist("patches", false,
             "patches of a zeta of their own over base and pattern, each a map {wall: lower|upper, from: x0, to: x1, zeta: value} (0 <= x0 < x1 <= the "
             "periodic length; at most 8)");
-  e.sublist("charge").set("lower", 0.0,
-                          "walls: charge: surface charge sigma of the lower wall, in units of eps k_B T / (z e lambda_D) (Grahame: 2 sinh(zeta / 2))");
-  if (with_upper) e.sublist("charge").set("upper", 0.0, "walls: charge: surface charge of the upper wall, same units");
+  e.sublist("charge").set(
+      "lower", 0.0,
+      "walls: charge: surface charge sigma of the lower wall, in units of eps k_B T / (z e lambda_D) (Grahame: 2 sinh(zeta / 2); units: si: C/m^2)");
+  if (with_upper) e.sublist("charge").set("upper", 0.0, "walls: charge: surface charge of the upper wall, same units (units: si: C/m^2)");
   e.sublist("newton").set("tolerance", 1e-10, "Newton stops when the largest update of psi is below this (thermal voltages, > 0)");
   e.sublist("newton").set("max_iterations", 20, "Newton steps before the solve is called a failure (>= 1)");
   p.sublist("solver").set("potential", systemSolverDefaults("GMRES", 50), "the potential's Newton systems: solver, preconditioner, Belos, MueLu");
@@ -191,7 +192,7 @@ inline ElectrokineticSettings readElectrokinetics(const Teuchos::ParameterList& 
 /// The applied field and the electrolyte's constants (flow scenes).
 inline void electroosmosisParameters(Teuchos::ParameterList& p, double field_x) {
   Teuchos::ParameterList& e = p.sublist("electrokinetics");
-  e.sublist("field").set("x", field_x, "applied electric field E along x (potential units per length; uniform)");
+  e.sublist("field").set("x", field_x, "applied electric field E along x (potential units per length, uniform; units: si: V/m)");
   e.sublist("field").set("y", 0.0, "applied electric field E along y");
   e.set("permittivity", 1.0, "units: thermal: permittivity eps of the electrolyte (> 0; the Helmholtz-Smoluchowski velocity is -eps zeta E / mu)");
   e.set("thermal_voltage", 1.0, "units: thermal: k_B T / z e in the deck's potential units (> 0; 1: potentials in thermal voltages)");
