@@ -15,7 +15,7 @@ namespace Isph {
 
 template <int Dim, class Kernel> class ElectrokineticForce : public StepPhysics<Dim, Kernel> {
 public:
-  ElectrokineticForce(MPI_Comm comm, const ElectrokineticSettings& s) : comm_(comm), s_(s), pb_(comm, s.pb, s.solver) { MPI_Comm_size(comm, &ranks_); }
+  ElectrokineticForce(MPI_Comm comm, const ElectrokineticSettings& s) : s_(s), pb_(comm, s.pb, s.solver) { MPI_Comm_size(comm, &ranks_); }
 
   const char* name() const override { return "electrokinetics"; }
 
@@ -67,7 +67,6 @@ public:
   }
 
 private:
-  MPI_Comm comm_;
   int ranks_ = 1;
   ElectrokineticSettings s_;
   PoissonBoltzmann<Dim, Kernel> pb_;

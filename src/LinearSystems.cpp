@@ -35,14 +35,7 @@ LinearSystems::~LinearSystems() = default;
 
 void LinearSystems::release() {
   Impl& I = *impl_;
-  for (System* s : {&I.helmholtz, &I.poisson}) {
-    s->new_maps = true;
-    s->b = s->x = Teuchos::null;
-    s->solver = Teuchos::null;
-    s->problem = Teuchos::null;
-    s->M = Teuchos::null;
-    s->A = s->A_prec = Teuchos::null;
-  }
+  for (System* s : {&I.helmholtz, &I.poisson}) s->release();
   I.graph = Teuchos::null;
   I.shared_values = decltype(I.shared_values)();
   I.held = Impl::Held::Other;

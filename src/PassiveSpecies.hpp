@@ -24,11 +24,7 @@ public:
 
   void rebuilt(const Discretization<Dim, Kernel>& disc, const Particles<Dim>& P) override {
     ColumnsView x("Isph::Species::coordinates", P.n_owned, Dim);
-    const auto px = P.x;
-    Kokkos::parallel_for(
-        "Isph::Species::coordinates", Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i) {
-          for (int d = 0; d < Dim; ++d) x(i, d) = px(i, d);
-        });
+    copyRows<Dim>(ExecSpace(), P.n_owned, P.x, x);
     system_.setColumns(disc.columns(), x);
     if (c_.extent(0) == 0) {  // the first rebuild: the two streams
       c_ = ScalarView<MemSpace>("Isph::Species::c", P.capacity());

@@ -8,6 +8,7 @@
 #include "Discretization.hpp"
 #include "Electrokinetics.hpp"
 #include "ScalarSystem.hpp"
+#include <kernels/FieldCopy.hpp>
 #include <kernels/PoissonBoltzmann.hpp>
 #include <kernels/ScalarWallRows.hpp>
 #include <cmath>
@@ -38,11 +39,7 @@ public:
   /// After a neighbour rebuild: the columns, and the coordinates for the multigrid.
   void setColumns(const MatrixColumns& columns, const Particles<Dim>& P) {
     ColumnsView coords("Isph::PoissonBoltzmann::coordinates", P.n_owned, Dim);
-    const auto x = P.x;
-    Kokkos::parallel_for(
-        "Isph::PoissonBoltzmann::coordinates", Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i) {
-          for (int d = 0; d < Dim; ++d) coords(i, d) = x(i, d);
-        });
+    copyRows<Dim>(ExecSpace(), P.n_owned, P.x, coords);
     system_.setColumns(columns, coords);
   }
   /// After a selection of pairs: the matrix on their pattern.

@@ -21,13 +21,7 @@ ScalarSystem::~ScalarSystem() = default;
 
 void ScalarSystem::setColumns(const MatrixColumns& columns, const ColumnsView& coordinates) {
   Impl& I = *impl_;
-  System& s = I.system;
-  s.new_maps = true;
-  s.b = s.x = Teuchos::null;
-  s.solver = Teuchos::null;
-  s.problem = Teuchos::null;
-  s.M = Teuchos::null;
-  s.A = Teuchos::null;
+  I.system.release();
   I.maps = makeMaps(columns, I.tcomm);
   I.coordinates = Teuchos::rcp(new mv_t(I.maps.row, coordinates.extent(1), false));
   copyIn(coordinates, *I.coordinates);

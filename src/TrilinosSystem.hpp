@@ -129,6 +129,16 @@ struct System {
       : name(n), settings(systemSettings(n, p)), belos(Teuchos::rcp(new Teuchos::ParameterList(settings.belos))),
         muelu(Teuchos::rcp(new Teuchos::ParameterList(settings.muelu))) {}
 
+  /// Lets go of the matrix, preconditioner and solver (new maps follow: a fresh hierarchy).
+  void release() {
+    new_maps = true;
+    b = x = Teuchos::null;
+    solver = Teuchos::null;
+    problem = Teuchos::null;
+    M = Teuchos::null;
+    A = A_prec = Teuchos::null;
+  }
+
   /// A kept hierarchy holds the matrix it was built on (maybe this step's): the next one needs
   /// its own storage.
   bool holdsMatrix() const { return settings.reuse == PreconditionerReuse::Keep; }

@@ -113,15 +113,20 @@ FlowCase<2> slitCase(Slit& sl, const FlowSettings& s, const Teuchos::ParameterLi
   return c;
 }
 
+/// A slit scene's entry: walled, resolution across the channel, zeta patches as maps.
+FlowSceneSpec<2> slitSpec(std::string name, std::string description) {
+  FlowSceneSpec<2> spec{std::move(name), std::move(description), Boundaries::Walled};
+  spec.resolution_unit = "particles across the channel";
+  spec.free_sublists = {"patches"};
+  return spec;
+}
+
 }  // namespace
 
 std::unique_ptr<Scene> makeEofPatternedScene() {
-  FlowSceneSpec<2> spec{"eof_patterned_2d",
-                        "2D electro-osmosis over walls of zeta = zeta_0 cos(k x) (Ajdari's recirculating cells), against the thin-layer Stokes "
-                        "solution",
-                        Boundaries::Walled};
-  spec.resolution_unit = "particles across the channel";
-  spec.free_sublists = {"patches"};
+  FlowSceneSpec<2> spec =
+      slitSpec("eof_patterned_2d", "2D electro-osmosis over walls of zeta = zeta_0 cos(k x) (Ajdari's recirculating cells), against the thin-layer Stokes "
+                                   "solution");
   spec.keys = [](Teuchos::ParameterList& p) {
     slitKeys(p, 1.5, 2.0, "periodic length along the walls, in widths (a whole number of pattern wavelengths)");
     p.sublist("particles").set("move", std::string("fixed"));  // Stokes cells: the Eulerian form, the layer solved once
@@ -151,12 +156,9 @@ std::unique_ptr<Scene> makeEofPatternedScene() {
 }
 
 std::unique_ptr<Scene> makeMixingChannelScene() {
-  FlowSceneSpec<2> spec{"mixing_channel_2d",
-                        "2D electrokinetic mixing: walls of alternating zeta patches (opposite across the channel) in a field stir two streams of "
-                        "a passive species; mixing index against time",
-                        Boundaries::Walled};
-  spec.resolution_unit = "particles across the channel";
-  spec.free_sublists = {"patches"};
+  FlowSceneSpec<2> spec =
+      slitSpec("mixing_channel_2d", "2D electrokinetic mixing: walls of alternating zeta patches (opposite across the channel) in a field stir two streams of "
+                                    "a passive species; mixing index against time");
   spec.keys = [](Teuchos::ParameterList& p) {
     slitKeys(p, 4.0, 2.0, "periodic length along the walls, in widths (a whole number of pattern wavelengths)");
     p.sublist("particles").set("move", std::string("fixed"));  // the Eulerian form: the species' advection in its rows
@@ -187,12 +189,9 @@ std::unique_ptr<Scene> makeMixingChannelScene() {
 }
 
 std::unique_ptr<Scene> makeEofChannelScene() {
-  FlowSceneSpec<2> spec{"eof_channel_2d",
-                        "2D electro-osmotic flow between charged plates (Debye layers by Poisson-Boltzmann, applied field), against the "
-                        "Debye-Hueckel profile",
-                        Boundaries::Walled};
-  spec.resolution_unit = "particles across the channel";
-  spec.free_sublists = {"patches"};
+  FlowSceneSpec<2> spec =
+      slitSpec("eof_channel_2d", "2D electro-osmotic flow between charged plates (Debye layers by Poisson-Boltzmann, applied field), against the "
+                                 "Debye-Hueckel profile");
   spec.keys = [](Teuchos::ParameterList& p) {
     slitKeys(p, 1.5, 0.5, "periodic length along the flow, in widths (at least two kernel supports plus skin)");
     p.sublist("flow").set("body_force", 0.0, "acceleration F along the channel: a pressure-driven part (u_max = F H^2 / (8 nu))");
