@@ -16,6 +16,7 @@ add_executable(isph
   flows/Cavity.cpp
   flows/CylinderArray.cpp
   electrokinetic/DoubleLayer.cpp
-  electrokinetic/EofChannel.cpp)
+  electrokinetic/EofChannel.cpp
+  multiphase/Droplet.cpp)
 target_include_directories(isph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(isph PRIVATE isph_core)

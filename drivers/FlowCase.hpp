@@ -14,6 +14,7 @@
 #include <kernels/Box.hpp>
 #include <src/Electrokinetics.hpp>
 #include <src/FlowDiagnostics.hpp>
+#include <src/MultiphaseSettings.hpp>
 #include <src/SpeciesSettings.hpp>
 #include <src/RunState.hpp>
 #include <src/Yaml.hpp>
@@ -75,9 +76,11 @@ template <int Dim> struct FlowCase {
   bool open_boundaries = false;  ///< inflow and outflow particles (the pressure is then fixed at the outflow)
   EnergyKind energy = EnergyKind::Decaying;
   /// Physics pieces besides Navier-Stokes, made for the run's kernel by runFlowCase (src/StepPhysics.hpp):
-  /// electro-osmosis (the double layer's potential and the applied field's force on it), a passive species.
+  /// electro-osmosis (the double layer's potential and the applied field's force on it), a passive species,
   std::optional<ElectrokineticSettings> electrokinetics;
   std::optional<SpeciesSettings> species;
+  /// two fluids with surface tension (the reference's initialize() gives the particles their colour)
+  std::optional<MultiphaseSettings> multiphase;
 
   /// The energy the checks.energy_growth bound multiplies, and its name in a failure message.
   double energyScale(double ke_initial) const { return energy == EnergyKind::Decaying ? ke_initial : std::max(ke_initial, 0.5 * speed * speed); }

@@ -7,6 +7,7 @@
 #include "ReportFiles.hpp"
 #include <src/Checkpoint.hpp>
 #include <src/ElectrokineticForce.hpp>
+#include <src/Multiphase.hpp>
 #include <src/PassiveSpecies.hpp>
 #include <src/ParticleOutput.hpp>
 #include <src/MemoryUse.hpp>
@@ -285,6 +286,11 @@ std::vector<std::unique_ptr<StepPhysics<Dim, Kernel>>> physicsPieces(MPI_Comm co
   if (c.species) {
     require(options.restart.empty(), "--restart: the species' concentration is not in checkpoints yet (a run with species starts from its initial state)");
     pieces.push_back(std::make_unique<PassiveSpecies<Dim, Kernel>>(comm, *c.species));
+  }
+  if (c.multiphase) {
+    require(options.restart.empty(),
+            "--restart: the particles' colour (which fluid) is not in checkpoints yet (a multiphase run starts from its initial state)");
+    pieces.push_back(std::make_unique<Multiphase<Dim, Kernel>>(*c.multiphase));
   }
   return pieces;
 }

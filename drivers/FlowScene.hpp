@@ -48,9 +48,11 @@ public:
     require(s.resolution >= spec_.min_resolution,
             "resolution must be at least " + std::to_string(spec_.min_resolution) + " " + spec_.resolution_unit + ", got " + std::to_string(s.resolution));
     const StepMode mode{spec_.boundaries, s.motion, s.theta == 0.0 ? ViscousTerm::Explicit : ViscousTerm::Implicit};
-    const std::string why = unsupported(mode);
-    require(why.empty(), why);
+    require(unsupported(mode).empty(), unsupported(mode));
     FlowCase<Dim> c = spec_.build(s, deck, comm);
+    StepMode with_pieces = mode;
+    with_pieces.two_fluids = c.multiphase.has_value();
+    require(unsupported(with_pieces).empty(), unsupported(with_pieces));
     return runFlowCase<Dim>(comm, spec_.name, s, deck, options, c);
   }
 

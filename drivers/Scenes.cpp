@@ -19,6 +19,8 @@ std::unique_ptr<Scene> makeDoubleLayerScene();
 std::unique_ptr<Scene> makeEofChannelScene();
 std::unique_ptr<Scene> makeEofPatternedScene();
 std::unique_ptr<Scene> makeMixingChannelScene();
+std::unique_ptr<Scene> makeDropletScene();
+std::unique_ptr<Scene> makeOscillatingDropletScene();
 
 const std::map<std::string, SceneFactory>& sceneRegistry() {
   static const std::map<std::string, SceneFactory> registry{
@@ -38,6 +40,8 @@ const std::map<std::string, SceneFactory>& sceneRegistry() {
       {"eof_channel_2d", makeEofChannelScene},
       {"eof_patterned_2d", makeEofPatternedScene},
       {"mixing_channel_2d", makeMixingChannelScene},
+      {"droplet_2d", makeDropletScene},
+      {"oscillating_droplet_2d", makeOscillatingDropletScene},
   };
   return registry;
 }

@@ -10,6 +10,7 @@
 /// particle gets its distance to the wall for the mirror (kernels/WallMirror.hpp). The MLS
 /// operators of an order can take the corrected ones' place (MlsOperatorSet.hpp).
 #include "Halo.hpp"
+#include "Materials.hpp"
 #include "MatrixPattern.hpp"
 #include "MlsOperatorSet.hpp"
 #include <kernels/BoundaryForce.hpp>
@@ -17,11 +18,13 @@
 #include <kernels/CorrectedDivergence.hpp>
 #include <kernels/CorrectedGradient.hpp>
 #include <kernels/CorrectedLaplacian.hpp>
+#include <kernels/DensityWeightedGradient.hpp>
 #include <kernels/FieldCopy.hpp>
 #include <kernels/GradientCorrection.hpp>
 #include <kernels/LaplacianCorrection.hpp>
 #include <kernels/MirroredVelocityGradient.hpp>
 #include <kernels/OpenBoundaries.hpp>
+#include <kernels/VariableCoefficientRows.hpp>
 #include <kernels/Volume.hpp>
 #include <kernels/WallDistance.hpp>
 #include <kernels/WallRows.hpp>
@@ -117,6 +120,8 @@ public:
   const MatrixColumns& columns() const { return columns_; }
   /// Every owned row (fluid and wall).
   const Neighborhood<Dim, MemSpace>& neighborhood() const { return nb_; }
+  /// The owned fluid rows (rows 0 ... numFluid() - 1).
+  const Neighborhood<Dim, MemSpace>& fluidRows() const { return fluid_; }
   bool hasWalls() const { return walls_; }
   /// Owned fluid particles: rows 0 ... numFluid() - 1.
   int numFluid() const { return n_fluid_; }
@@ -128,6 +133,15 @@ public:
   void gradient(const Particles<Dim>& P, const ScalarView<MemSpace>& f, const PointView<Dim, MemSpace>& out) const {
     if (mls_) return mls_->gradient(fluid_, w_, f, out);
     correctedGradient(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), G(), ConstScalarView<MemSpace>(f), out);
+  }
+  /// Two fluids: rho0 (1/rho) grad f with the pressure rows' pair means (kernels/DensityWeightedGradient.hpp).
+  void gradient(const Particles<Dim>& P, const Materials& m, const ScalarView<MemSpace>& f, const PointView<Dim, MemSpace>& out) const {
+    densityWeightedGradient(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), G(), m.density, m.rho0, ConstScalarView<MemSpace>(f), out);
+  }
+  /// Two fluids: the Laplacian's rows (velocity_rows, on entry) into the velocity and pressure
+  /// systems' variable-coefficient rows (kernels/VariableCoefficientRows.hpp).
+  void variableCoefficients(const Materials& m, const ScalarView<MemSpace>& velocity_rows, const ScalarView<MemSpace>& poisson_rows) const {
+    variableCoefficientRows(ExecSpace(), fluid_, m.density, m.viscosity, m.rho0, m.nu0, velocity_rows, poisson_rows);
   }
   void divergence(const Particles<Dim>& P, const PointView<Dim, MemSpace>& u, const ScalarView<MemSpace>& out) const {
     if (mls_) return mls_->divergence(fluid_, w_, u, out);

@@ -26,6 +26,21 @@ template <int Dim> struct WallRecord {
   double normal[Dim];
 };
 
+/// The colour (multiphase scenes) sent with the same plan, in the received order; empty without it.
+template <int Dim>
+ScalarView<MemSpace> migrateColour(const Particles<Dim>& P, const ExchangePlan& plan, const Kokkos::View<int*, MemSpace>& offset,
+                                   const Kokkos::View<int*, MemSpace>& slot, const Kokkos::View<const int*, MemSpace>& dest) {
+  if (!P.hasColour()) return ScalarView<MemSpace>();
+  ScalarView<MemSpace> send(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Migration::colourSend"), P.n_owned);
+  ScalarView<MemSpace> recv(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Migration::colourRecv"), plan.numRecv());
+  const auto colour = P.colour;
+  Kokkos::parallel_for(
+      "Isph::Migration::packColour", Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i) { send(offset(dest(i)) + slot(i)) = colour(i); });
+  Kokkos::fence();
+  plan.forward(send.data(), recv.data(), sizeof(double));
+  return recv;
+}
+
 template <int Dim> void migrate(MPI_Comm comm, Particles<Dim>& P, const Kokkos::View<const int*, MemSpace>& dest) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   using Record = ParticleRecord<Dim>;
@@ -69,6 +84,7 @@ template <int Dim> void migrate(MPI_Comm comm, Particles<Dim>& P, const Kokkos::
   const int m = plan.numRecv();
   Kokkos::View<Record*, MemSpace> recv(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::Migration::recv"), m);
   plan.forward(send.data(), recv.data(), sizeof(Record));
+  const ScalarView<MemSpace> colour_recv = migrateColour(P, plan, count, slot, dest);
   const bool walls = P.hasWalls();
   Kokkos::View<WallRecord<Dim>*, MemSpace> wall_recv;
   if (walls) {
@@ -141,6 +157,11 @@ template <int Dim> void migrate(MPI_Comm comm, Particles<Dim>& P, const Kokkos::
           slip(k) = r.slip;
           for (int d = 0; d < Dim; ++d) normal(k, d) = r.normal[d];
         });
+  }
+  if (P.hasColour()) {
+    const auto colour = P.colour;
+    Kokkos::parallel_for(
+        "Isph::Migration::unpackColour", Policy(0, m), KOKKOS_LAMBDA(int k) { colour(k) = colour_recv(order(k)); });
   }
   Kokkos::fence();
   P.n_owned = m;

@@ -9,6 +9,7 @@
 #include "Discretization.hpp"
 #include "ProjectionSettings.hpp"
 #include "StepMode.hpp"
+#include "StepPhysics.hpp"
 #include "StepWork.hpp"
 #include <kernels/Advection.hpp>
 #include <kernels/ParticleShift.hpp>
@@ -73,10 +74,15 @@ private:
     disc_.halo().update(P_.x, true);
     disc_.select(P_);
     const double amplitude = s_.shifting * s_.speed * s_.dt;
-    if (!along_walls) return shiftParticles(ExecSpace(), disc_.neighborhood(), amplitude, w_.shift);
-    Neighborhood<Dim, MemSpace> fluid = disc_.neighborhood();
-    fluid.n_rows = disc_.numFluid();
-    shiftParticlesAlongWalls(ExecSpace(), fluid, amplitude, Kokkos::View<const int*, MemSpace>(P_.kind), cpoints(P_.normal), w_.shift);
+    if (!along_walls) {
+      shiftParticles(ExecSpace(), disc_.neighborhood(), amplitude, w_.shift);
+    } else {
+      Neighborhood<Dim, MemSpace> fluid = disc_.neighborhood();
+      fluid.n_rows = disc_.numFluid();
+      shiftParticlesAlongWalls(ExecSpace(), fluid, amplitude, Kokkos::View<const int*, MemSpace>(P_.kind), cpoints(P_.normal), w_.shift);
+    }
+    if (pieces_)
+      for (auto* piece : *pieces_) piece->constrainShift(disc_, P_, w_.shift);
   }
 
   /// Shifting: particles pushed towards a uniform distribution, fields following to first
@@ -99,6 +105,11 @@ private:
   Discretization<Dim, Kernel>& disc_;
   StepWork<Dim>& w_;
   double max_displacement_ = 0.0;
+  const PhysicsList<Dim, Kernel>* pieces_ = nullptr;
+
+public:
+  /// The physics pieces that may constrain the shift (the solver's; not owned).
+  void setPieces(const PhysicsList<Dim, Kernel>* pieces) { pieces_ = pieces; }
 };
 
 }  // namespace Isph

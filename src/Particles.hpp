@@ -24,6 +24,8 @@ template <int Dim> struct Particles {
   ScalarView<MemSpace> depth;       ///< walls: distance below the solid's surface; fluid: estimated distance to the wall
   ScalarView<MemSpace> slip;        ///< walls: Robin coefficient beta (1/length); < 0: no-slip; WallMirror::open: an open boundary
   PointView<Dim, MemSpace> normal;  ///< walls: unit normal of the surface, out of the solid
+  // multiphase data, allocated only in scenes with two fluids (enableColour())
+  ScalarView<MemSpace> colour;  ///< the fluid a particle carries: 0 the deck's fluid, 1 the second one
   int n_owned = 0;
   int n_ghost = 0;
 
@@ -34,6 +36,7 @@ template <int Dim> struct Particles {
   int size() const { return n_owned + n_ghost; }
   int capacity() const { return static_cast<int>(gid.extent(0)); }
   bool hasWalls() const { return walls_; }
+  bool hasColour() const { return colour_; }
 
   /// Allocates the wall fields (at the current capacity).
   void enableWalls() {
@@ -44,6 +47,12 @@ template <int Dim> struct Particles {
     normal = PointView<Dim, MemSpace>("Isph::Particles::normal", capacity());
   }
 
+  /// Allocates the colour field (at the current capacity), zero: every particle the deck's fluid.
+  void enableColour() {
+    if (colour_) return;
+    colour_ = true;
+    colour = ScalarView<MemSpace>("Isph::Particles::colour", capacity());
+  }
   /// Makes room for n particles, keeping the first size() of them. Grows by at least 25% so
   /// that repeated halo builds settle on a capacity and stop allocating.
   void reserve(int n) {
@@ -61,10 +70,12 @@ template <int Dim> struct Particles {
       Kokkos::resize(slip, c);
       Kokkos::resize(normal, c);
     }
+    if (colour_) Kokkos::resize(colour, c);
   }
 
 private:
   bool walls_ = false;
+  bool colour_ = false;
 };
 
 }  // namespace Isph

@@ -65,8 +65,8 @@ struct SolverCounts {
 };
 
 inline std::vector<std::string> projectionPhases() {
-  return {"repartition", "migrate",    "neighbors", "halo",      "correction",  "walls",  "electrokinetics", "helmholtz",
-          "poisson",     "projection", "species",   "advection", "diagnostics", "output", "checkpoint"};
+  return {"repartition", "migrate", "neighbors",  "halo",    "correction", "walls",       "electrokinetics", "multiphase",
+          "helmholtz",   "poisson", "projection", "species", "advection",  "diagnostics", "output",          "checkpoint"};
 }
 
 }  // namespace Isph

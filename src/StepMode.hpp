@@ -15,6 +15,8 @@
 /// distribution), and the velocity rows carry the relative advection du . grad u, so the fields
 /// need no Taylor update after the move. Explicit viscous term
 /// (theta = 0, periodic and Lagrangian only): no Helmholtz matrix, u* from one Laplacian product.
+/// Two fluids: the velocity and pressure rows are the Laplacian's with the pair means of density
+/// and viscosity (kernels/VariableCoefficientRows.hpp), so the pressure keeps rows of its own.
 #include <string>
 
 namespace Isph {
@@ -30,6 +32,7 @@ struct StepMode {
   Boundaries boundaries = Boundaries::Periodic;
   Motion motion = Motion::Lagrangian;
   ViscousTerm viscous = ViscousTerm::Implicit;
+  bool two_fluids = false;  ///< variable density and viscosity (a multiphase piece's materials)
 
   bool walled() const { return boundaries == Boundaries::Walled; }
   bool lagrangian() const { return motion == Motion::Lagrangian; }
@@ -38,12 +41,12 @@ struct StepMode {
   bool implicitViscous() const { return viscous == ViscousTerm::Implicit; }
   /// The velocity rows differ from the pressure's Laplacian (the walls' mirror, the advection
   /// term), so the pressure keeps rows of its own.
-  bool separatePoissonRows() const { return walled() || !lagrangian(); }  // fixed and ALE: advection rows
+  bool separatePoissonRows() const { return walled() || !lagrangian() || two_fluids; }  // fixed and ALE: advection rows; two fluids: other means
 };
 
 /// The step a scene takes: walls if its particles have wall data, theta = 0 the explicit viscous term.
-inline StepMode stepMode(bool walls, Motion motion, double theta) {
-  return {walls ? Boundaries::Walled : Boundaries::Periodic, motion, theta == 0.0 ? ViscousTerm::Explicit : ViscousTerm::Implicit};
+inline StepMode stepMode(bool walls, Motion motion, double theta, bool two_fluids = false) {
+  return {walls ? Boundaries::Walled : Boundaries::Periodic, motion, theta == 0.0 ? ViscousTerm::Explicit : ViscousTerm::Implicit, two_fluids};
 }
 
 /// Why a combination cannot run, naming the deck keys ("" if it can).
@@ -52,6 +55,9 @@ inline std::string unsupported(const StepMode& m) {
   if (m.motion == Motion::Fixed && !m.implicitViscous())
     return "particles.move = false puts the advection term in the implicit velocity rows: it needs time.theta in [0.5, 1]";
   if (m.ale() && !m.implicitViscous()) return "particles.move = ale puts the relative advection in the implicit velocity rows: it needs time.theta in [0.5, 1]";
+  if (m.two_fluids && m.motion != Motion::Lagrangian)
+    return "multiphase: the fluids are carried by the particles: particles.move must be lagrangian (ale with two fluids is not built yet)";
+  if (m.two_fluids && !m.implicitViscous()) return "multiphase: the viscous term with two viscosities is implicit: time.theta in [0.5, 1]";
   return "";
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// \brief A physics piece of the projection step besides Navier-Stokes (electrokinetics, a
-/// passive species; next, surface tension): virtual at this level, its loops kernels below. The
+/// passive species, two fluids with surface tension): virtual at this level, its loops kernels below. The
 /// step calls its pieces at fixed points in phase order (src/ProjectionSolver.hpp), each timed in
 /// its own phase: after a neighbour rebuild; after the step's geometry moved (pairs, volumes,
 /// corrections and wall distances at the midpoint); in the predictor, where it adds its body
@@ -23,8 +23,15 @@ public:
   virtual const char* name() const = 0;
   /// New columns after a neighbour rebuild (with more than one rank the particles may have moved between ranks).
   virtual void rebuilt(const Discretization<Dim, Kernel>&, const Particles<Dim>&) {}
+  /// Variable density and viscosity (one piece at most provides them), or none.
+  virtual const Materials* materials() const { return nullptr; }
+  /// The geometry moved: materials() at the new positions (volumes and corrections current), before the rows take them.
+  virtual void updateMaterials(const Discretization<Dim, Kernel>&, const Particles<Dim>&) {}
   /// The geometry moved (pattern: the pairs' matrix pattern): "" or why the piece failed.
   virtual std::string geometry(const Discretization<Dim, Kernel>&, const Particles<Dim>&, const MatrixPattern&) { return ""; }
+  /// The shifting displacement of the owned fluid rows (after the move): a piece may constrain it
+  /// (two fluids: no shift across the interface).
+  virtual void constrainShift(const Discretization<Dim, Kernel>&, const Particles<Dim>&, const PointView<Dim, MemSpace>& /*shift*/) const {}
   /// rhs += dt times its body force per unit mass, on the owned fluid rows 0 ... n_fluid - 1.
   virtual void addForce(int /*n_fluid*/, double /*dt*/, double /*density*/, const ColumnsView& /*rhs*/) const {}
   /// Advances its fields over the step dt, the velocity u^{n+1} (ghosts current): "" or why it failed.

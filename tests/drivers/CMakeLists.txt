@@ -65,3 +65,7 @@ set_tests_properties(driver.bead_pack PROPERTIES LABELS "driver;walls;mpi" PROCE
 add_test(NAME driver.electrokinetics
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_electrokinetics.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes)
 set_tests_properties(driver.electrokinetics PROPERTIES LABELS "driver;walls;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900)
+# multiphase: a static droplet held by surface tension against Laplace's law, density ratios to 1000, ranks, bad input
+add_test(NAME driver.multiphase
+         COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_multiphase.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes)
+set_tests_properties(driver.multiphase PROPERTIES LABELS "driver;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900)

@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 #include <kernels/WendlandC2.hpp>
 #include <references/AnalyticFlows.hpp>
+#include <kernels/DropletSums.hpp>
 #include <src/ElectrokineticForce.hpp>
+#include <src/Multiphase.hpp>
 #include <src/PassiveSpecies.hpp>
 #include <src/ProjectionSolver.hpp>
 #include <src/WalledLattice.hpp>
@@ -144,6 +146,35 @@ TEST(StepHygiene, AleParticles) {
   // Lagrangian ones with shifting, and walled moving ones do not
   if (ranks > 1) GTEST_SKIP() << "known defect: an ALE step on more than one rank allocates Tpetra 'exports'/'imports'";
   taylorGreen(0, Motion::Ale);
+}
+
+/// Two fluids (density ratio 10, viscosity ratio 2) with surface tension: a droplet in a periodic
+/// box, Lagrangian particles; every step the smoothed colour, the materials, the variable-
+/// coefficient rows and the surface force.
+TEST(StepHygiene, TwoFluidsWithSurfaceTension) {
+  const int m = 32;
+  const double L = 1.0, dx = L / m;
+  const Box<2> box{{0.0, 0.0}, {L, L}, {true, true}};
+  // perturbed: on the exact lattice (a droplet starts at rest) the first step's pairs miss those at
+  // exactly the support's radius, which the next steps' motion adds (more than the lists' room)
+  auto P = makeLatticeParticles<2>(MPI_COMM_WORLD, box, {m, m}, 0.1, 1, InitialLayout::Blocks);
+  P.enableColour();
+  const double centre[2] = {0.5, 0.5};
+  dropletColour(ExecSpace(), P.n_owned, centre, 0.25, ConstPointView<2, MemSpace>(P.x), P.colour);
+  MultiphaseSettings mp;
+  mp.fluids.density[1] = 10.0;
+  mp.fluids.viscosity[0] = 0.05;
+  mp.fluids.viscosity[1] = 1.0;
+  mp.sigma = 1.0;
+  mp.spacing = dx;
+  Multiphase<2, WendlandC2<2>> piece(mp);
+  ProjectionSettings s;
+  s.dt = 0.001;
+  s.viscosity = 0.05;
+  s.skin = dx;
+  PhaseTimer timer(projectionPhases());
+  ProjectionSolver<2, WendlandC2<2>> solver(MPI_COMM_WORLD, box, WendlandC2<2>(1.5 * dx), s, systemParams(), systemParams(), std::move(P), timer, {}, {&piece});
+  checkTwoSteps(solver);
 }
 
 /// A channel with a moving wall (the wall rows, the mirror, the Neumann rows), Lagrangian and with

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \brief A droplet's pressure inside and far outside: counts and sums of p over the owned
+/// particles within r_in of the centre and beyond r_out (distances to the nearest periodic
+/// image in a box of side `length`), and the largest speed.
+#include "FieldSums.hpp"
+#include "Types.hpp"
+
+namespace Isph {
+
+struct DropletSumFields {
+  double inside = 0.0, p_inside = 0.0, outside = 0.0, p_outside = 0.0;
+};
+using DropletSums = FieldSums<DropletSumFields>;
+
+template <class ExecSpace, int Dim>
+DropletSums dropletSums(const ExecSpace& space, int n, const double (&centre)[Dim], double length, double r_in, double r_out,
+                        const ConstPointView<Dim, typename ExecSpace::memory_space>& x, const ConstScalarView<typename ExecSpace::memory_space>& p) {
+  struct Centre {
+    double c[Dim];
+  } c;
+  for (int d = 0; d < Dim; ++d) c.c[d] = centre[d];
+  DropletSums s;
+  Kokkos::parallel_reduce(
+      "Isph::DropletSums", Kokkos::RangePolicy<ExecSpace>(space, 0, n),
+      KOKKOS_LAMBDA(int i, DropletSums& a) {
+        double r2 = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+          double e = x(i, d) - c.c[d];
+          e -= length * Kokkos::Experimental::floor(e / length + 0.5);
+          r2 += e * e;
+        }
+        if (r2 < r_in * r_in) {
+          a.inside += 1.0;
+          a.p_inside += p(i);
+        } else if (r2 > r_out * r_out) {
+          a.outside += 1.0;
+          a.p_outside += p(i);
+        }
+      },
+      Kokkos::Sum<DropletSums>(s));
+  return s;
+}
+
+/// Colour 1 within r < radius (1 + mode_amplitude cos(mode theta)) of the centre (the droplet;
+/// theta the angle in the x-y plane), 0 elsewhere, for the first n particles.
+template <class ExecSpace, int Dim>
+void dropletColour(const ExecSpace& space, int n, const double (&centre)[Dim], double radius, const ConstPointView<Dim, typename ExecSpace::memory_space>& x,
+                   const ScalarView<typename ExecSpace::memory_space>& colour, int mode = 0, double mode_amplitude = 0.0) {
+  struct Centre {
+    double c[Dim];
+  } c;
+  for (int d = 0; d < Dim; ++d) c.c[d] = centre[d];
+  Kokkos::parallel_for(
+      "Isph::DropletColour", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(int i) {
+        double r2 = 0.0;
+        for (int d = 0; d < Dim; ++d) r2 += (x(i, d) - c.c[d]) * (x(i, d) - c.c[d]);
+        const double theta = Kokkos::Experimental::atan2(x(i, 1) - c.c[1], x(i, 0) - c.c[0]);
+        const double r = radius * (1.0 + mode_amplitude * Kokkos::Experimental::cos(mode * theta));
+        colour(i) = r2 < r * r ? 1.0 : 0.0;
+      });
+}
+
+struct DropletMomentFields {
+  double volume = 0.0, x = 0.0, y = 0.0, xx = 0.0, yy = 0.0;
+};
+using DropletMoments = FieldSums<DropletMomentFields>;
+
+/// The droplet's (colour 1) volume, first and second moments in the x-y plane over the first n
+/// particles: its centroid and its deformation (I_xx - I_yy) / (I_xx + I_yy) follow from them.
+template <class ExecSpace, int Dim>
+DropletMoments dropletMoments(const ExecSpace& space, int n, const ConstPointView<Dim, typename ExecSpace::memory_space>& x,
+                              const ConstScalarView<typename ExecSpace::memory_space>& volume,
+                              const ConstScalarView<typename ExecSpace::memory_space>& colour) {
+  DropletMoments m;
+  Kokkos::parallel_reduce(
+      "Isph::DropletMoments", Kokkos::RangePolicy<ExecSpace>(space, 0, n),
+      KOKKOS_LAMBDA(int i, DropletMoments& a) {
+        const double v = volume(i) * colour(i), px = x(i, 0), py = x(i, 1);
+        a.volume += v;
+        a.x += v * px;
+        a.y += v * py;
+        a.xx += v * px * px;
+        a.yy += v * py * py;
+      },
+      Kokkos::Sum<DropletMoments>(m));
+  return m;
+}
+
+}  // namespace Isph

@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \brief Two immiscible fluids as a step piece (StepPhysics). Each particle carries its fluid
+/// (Particles::colour, migrated with it); the piece gives the step every particle's density and
+/// viscosity (materials(): the step then fills its pressure and velocity rows with the pair
+/// means of kernels/VariableCoefficientRows.hpp and takes (1/rho) grad p with the same means),
+/// and adds the surface tension in the predictor: the continuum surface force from the
+/// smoothed colour (kernels/SmoothedColour.hpp, InterfaceCurvature.hpp), computed where the
+/// step's geometry is (the midpoint), with the corrected operators.
+///
+/// Density and viscosity vary across the interface with the smoothed colour c~ over the
+/// kernel's width, as the force does (Brackbill et al.'s CSF), not with the particles' own
+/// label: with a sharp density the force's (1/rho) jumps by the density ratio inside the
+/// kernel, the divergence of u* there is not what the pressure rows see, and the static
+/// droplet's first pressure jump is 30x Laplace's at ratio 1000 (4.69 with the smooth one;
+/// 122 with the sharp, 64 across).
+#include "MultiphaseSettings.hpp"
+#include "StepPhysics.hpp"
+#include <kernels/InterfaceCurvature.hpp>
+#include <kernels/PhaseProperties.hpp>
+#include <kernels/SmoothedColour.hpp>
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace Isph {
+
+template <int Dim, class Kernel> class Multiphase : public StepPhysics<Dim, Kernel> {
+public:
+  explicit Multiphase(const MultiphaseSettings& s) : s_(s) {
+    materials_.rho0 = s.rho0();
+    materials_.nu0 = s.nu0();
+  }
+
+  const char* name() const override { return "multiphase"; }
+
+  /// The ghosts' colours (new ghosts), and room for the fields.
+  void rebuilt(const Discretization<Dim, Kernel>& disc, const Particles<Dim>& P) override {
+    disc.halo().update(P.colour);
+    if (static_cast<int>(density_.extent(0)) < P.capacity()) {
+      density_ = ScalarView<MemSpace>("Isph::Multiphase::density", P.capacity());
+      viscosity_ = ScalarView<MemSpace>("Isph::Multiphase::viscosity", P.capacity());
+      smooth_ = ScalarView<MemSpace>("Isph::Multiphase::smoothedColour", P.capacity());
+      kappa_ = ScalarView<MemSpace>("Isph::Multiphase::curvature", P.capacity());
+      kappa_local_ = ScalarView<MemSpace>("Isph::Multiphase::localCurvature", P.capacity());
+      normal_ = PointView<Dim, MemSpace>("Isph::Multiphase::normal", P.capacity());
+      unit_ = PointView<Dim, MemSpace>("Isph::Multiphase::unitNormal", P.capacity());
+      weighted_ = PointView<Dim, MemSpace>("Isph::Multiphase::weightedColourGradient", P.capacity());
+      accel_ = PointView<Dim, MemSpace>("Isph::Multiphase::acceleration", P.capacity());
+    }
+    materials_.density = density_;
+    materials_.viscosity = viscosity_;
+  }
+
+  const Materials* materials() const override { return &materials_; }
+
+  /// The smoothed colour at the step's geometry, and the density and viscosity from it.
+  void updateMaterials(const Discretization<Dim, Kernel>& disc, const Particles<Dim>& P) override {
+    smoothedColour(ExecSpace(), disc.neighborhood(), disc.kernel(), ConstScalarView<MemSpace>(P.volume), ConstScalarView<MemSpace>(P.colour), smooth_);
+    disc.halo().update(smooth_);
+    phaseProperties(ExecSpace(), P.size(), s_.fluids, ConstScalarView<MemSpace>(smooth_), density_, viscosity_);
+  }
+
+  /// The surface tension's acceleration at the step's geometry.
+  std::string geometry(const Discretization<Dim, Kernel>& disc, const Particles<Dim>& P, const MatrixPattern&) override {
+    const ExecSpace space;
+    const auto& nb = disc.neighborhood();
+    disc.gradient(P, smooth_, normal_);
+    unitNormals<ExecSpace, Dim>(space, disc.numFluid(), disc.kernel().h, s_.normal_threshold, normal_, unit_);
+    disc.halo().update(unit_);
+    interfaceCurvature(space, nb, disc.kernel(), ConstScalarView<MemSpace>(P.volume), disc.G(), ConstPointView<Dim, MemSpace>(unit_), kappa_local_);
+    disc.halo().update(kappa_local_);
+    disc.halo().update(normal_);
+    disc.gradient(P, materials_, P.colour, weighted_);  // rho0 (1/rho) grad c of the particles' own colour, as the pressure's
+    surfaceTensionForce(space, nb, disc.kernel(), ConstScalarView<MemSpace>(P.volume), ConstPointView<Dim, MemSpace>(normal_),
+                        ConstScalarView<MemSpace>(kappa_local_), ConstPointView<Dim, MemSpace>(weighted_), s_.sigma / s_.rho0(), kappa_, accel_);
+    return "";
+  }
+
+  /// Particles near the interface shift only along it (their unit normal's component removed), so
+  /// no shift carries one fluid into the other.
+  void constrainShift(const Discretization<Dim, Kernel>& disc, const Particles<Dim>&, const PointView<Dim, MemSpace>& shift) const override {
+    shiftAlongInterface<ExecSpace, Dim>(ExecSpace(), disc.numFluid(), unit_, shift);
+  }
+
+  void addForce(int n_fluid, double dt, double, const ColumnsView& rhs) const override {
+    const auto a = accel_;
+    Kokkos::parallel_for(
+        "Isph::Multiphase::addForce", Kokkos::RangePolicy<ExecSpace>(0, n_fluid), KOKKOS_LAMBDA(int i) {
+          for (int d = 0; d < Dim; ++d) rhs(i, d) += dt * a(i, d);
+        });
+  }
+
+  std::string advance(const Discretization<Dim, Kernel>&, const Particles<Dim>&, double dt) override {
+    dt_ = dt;
+    return "";
+  }
+
+  std::vector<std::pair<std::string, ConstScalarView<MemSpace>>> outputFields() const override { return {{"smoothed_colour", smooth_}, {"curvature", kappa_}}; }
+
+  void report(YamlNode& e, MPI_Comm) const override {
+    e["model"] = "csf";
+    e["sigma"] = s_.sigma;
+    for (int k = 0; k < 2; ++k) {
+      YamlNode& f = e[k == 0 ? "fluid" : "second"];
+      f["density"] = s_.fluids.density[k];
+      f["viscosity_dynamic"] = s_.fluids.viscosity[k];
+    }
+    e["density_ratio"] = s_.fluids.density[0] / s_.fluids.density[1];
+    e["viscosity_ratio"] = s_.fluids.viscosity[0] / s_.fluids.viscosity[1];
+    // the explicit capillary limit dt < sqrt(rho_mean dx^3 / (2 pi sigma)) (Brackbill et al. 1992)
+    if (s_.sigma > 0.0) {
+      const double rho = 0.5 * (s_.fluids.density[0] + s_.fluids.density[1]);
+      const double limit = std::sqrt(rho * std::pow(s_.spacing, 3) / (2.0 * M_PI * s_.sigma));
+      e["capillary_dt_limit"] = limit;
+      e["dt_over_capillary_limit"] = dt_ / limit;
+    }
+  }
+
+private:
+  MultiphaseSettings s_;
+  Materials materials_;
+  ScalarView<MemSpace> density_{"Isph::Multiphase::density", 0}, viscosity_, smooth_, kappa_, kappa_local_;
+  PointView<Dim, MemSpace> normal_, unit_, weighted_, accel_;
+  double dt_ = 0.0;
+};
+
+}  // namespace Isph
