@@ -9,6 +9,8 @@ usage: test_multiphase.py ISPH SCENES_DIR
   - density ratios 10, 1000 and 1/1000 (viscosities alike): the run stays healthy, the jump within
     5% of Laplace's at 64 across, and the Poisson iterations within 1.3x of equal densities
   - 2 and 4 ranks give the one-rank jump and capillary number (1e-8 relative)
+  - stiffness: the surface force is explicit; at twice the capillary limit the droplet holds (jump
+    within 5%), at ten times it goes unstable and the run says so (exit 1, step, phase and cause)
   - bad input exits 2 naming the key: a density <= 0, sigma < 0, an unknown model, fixed or ALE
     particles, an explicit viscous term, a restart (the colour is not in checkpoints yet)
   - a scene without the piece reports no multiphase section and its phase 0
@@ -66,6 +68,17 @@ for np in (2, 4):
         dj = abs(a["laplace"]["pressure_jump"] / b["laplace"]["pressure_jump"] - 1.0)
         dc = abs(a["capillary_number"] / b["capillary_number"] - 1.0)
         check(dj < 1e-8 and dc < 1e-8, f"{np} ranks: the one-rank jump ({dj:.1e}) and capillary number ({dc:.1e}) to 1e-8")
+
+# stiffness: the explicit surface force's limit (measured 3-4x Brackbill's at 32 and 64 across)
+for factor, stable in ((4.0, True), (20.0, False)):  # capillary_dt is half the limit
+    code, r, err = run(isph, deck, ["resolution=32", f"time.dt={factor * capillary_dt(32)!r}", "time.end=0.5"])
+    if stable:
+        e = r["error"]["laplace"]["relative_error"] if r else float("nan")
+        check(code == 0 and r["valid"] and abs(e) < 0.05, f"dt at 2x the capillary limit: stable, the jump within 5% ({100 * e:+.2f}%)")
+    else:
+        says = "isph droplet_2d: FAILED: step "
+        check(code == 1 and r is not None and not r["valid"] and says in err and "phase" in err,
+              f"dt at 10x the capillary limit: unstable, reported (exit {code}, '{err[err.find(says):][:120] if says in err else err[-200:]}')")
 
 bad = [
     (["fluid.density=0"], "fluid.density must be > 0"),
