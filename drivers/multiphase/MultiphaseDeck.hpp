@@ -20,8 +20,9 @@ inline void multiphaseParameters(Teuchos::ParameterList& p, double density, doub
   m.sublist("second").set("density", density, "density of the second fluid (the droplet or bubble; > 0); the first is fluid.density");
   m.sublist("second").set("viscosity", viscosity, "kinematic viscosity of the second fluid (> 0); the first is fluid.viscosity");
   Teuchos::ParameterList& st = m.sublist("surface_tension");
-  st.set("model", std::string("csf"),
-         "csf: the continuum surface force sigma kappa grad c~ from the smoothed colour c~ (the pairwise-force model is not built yet)");
+  st.set(
+      "model", std::string("csf"),
+      "csf: the continuum surface force sigma kappa (1/rho) grad c, the curvature kappa from the smoothed colour c~'s normals (the pairwise-force model is not built yet)");
   st.set("coefficient", sigma, "surface tension coefficient sigma (force/length; >= 0)");
   st.set("normal_threshold", 1e-4, "no interface normal (and no curvature) where |grad c~| h is below this (0 to 1)");
 }

@@ -8,6 +8,9 @@ usage: test_multiphase.py ISPH SCENES_DIR
     max|u| mu / sigma) smaller at 64 than at 32
   - density ratios 10, 1000 and 1/1000 (viscosities alike): the run stays healthy, the jump within
     5% of Laplace's at 64 across, and the Poisson iterations within 1.3x of equal densities
+  - viscosity ratios 100 and 1/100 (harmonic means in the velocity rows): the jump within 5% at 32
+    across, the Helmholtz solves converged (more iterations: printed)
+  - shifting (0.05, along the interface near it) to t = 0.5: the jump within 2% at 32 across
   - 2 and 4 ranks give the one-rank jump and capillary number (1e-8 relative)
   - stiffness: the surface force is explicit; at twice the capillary limit the droplet holds (jump
     within 5%), at ten times it goes unstable and the run says so (exit 1, step, phase and cause)
@@ -60,6 +63,16 @@ for ratio in (10.0, 1000.0, 0.001):
         it, it1 = r["solver"]["poisson"]["iterations"]["mean"], base["solver"]["poisson"]["iterations"]["mean"]
         check(it <= 1.3 * it1, f"density ratio {ratio:g}: Poisson iterations {it:.2f} within 1.3x of equal densities' {it1:.2f}")
         check(r["multiphase"]["density_ratio"] == 1.0 / ratio, f"density ratio {ratio:g} reported ({r['multiphase']['density_ratio']:g}: first / second)")
+
+for nu in (5.0, 0.0005):  # the droplet's kinematic viscosity, the rest's 0.05 (rho alike): ratios 100 and 1/100
+    r = droplet(32, [f"multiphase.second.viscosity={nu!r}"])
+    if r:
+        e = r["error"]["laplace"]["relative_error"]
+        check(abs(e) < 0.05, f"viscosity ratio {nu / 0.05:g}: the jump within 5% of sigma / R ({100 * e:+.2f}%)")
+r = droplet(32, ["shifting.coefficient=0.05", "time.end=0.5"])
+if r:
+    e = r["error"]["laplace"]["relative_error"]
+    check(abs(e) < 0.02, f"shifting along the interface to t = 0.5: the jump within 2% of sigma / R ({100 * e:+.2f}%)")
 
 for np in (2, 4):
     r = droplet(32, np=np)

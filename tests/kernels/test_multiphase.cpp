@@ -119,6 +119,28 @@ TYPED_TEST(Multiphase, SmoothedColourKeepsConstantsAndPropertiesInterpolate) {
   }
 }
 
+TYPED_TEST(Multiphase, ShiftAlongTheInterfaceOnly) {
+  using Mem = typename TypeParam::memory_space;
+  PointView<2, Mem> unit("Isph::Test::unit", 3), shift("Isph::Test::shift", 3);
+  auto hu = Kokkos::create_mirror_view(unit);
+  auto hs = Kokkos::create_mirror_view(shift);
+  const double c = std::sqrt(0.5);
+  hu(0, 0) = c, hu(0, 1) = c;      // an interface normal along the diagonal
+  hu(1, 0) = 0.0, hu(1, 1) = 0.0;  // no normal: away from the interface
+  hu(2, 0) = 1.0, hu(2, 1) = 0.0;
+  for (int i = 0; i < 3; ++i) hs(i, 0) = 0.3, hs(i, 1) = -0.1;
+  Kokkos::deep_copy(unit, hu);
+  Kokkos::deep_copy(shift, hs);
+  shiftAlongInterface<TypeParam, 2>(TypeParam(), 3, unit, shift);
+  Kokkos::deep_copy(hs, shift);
+  EXPECT_NEAR(hs(0, 0) * c + hs(0, 1) * c, 0.0, 1e-15) << "no component along the normal";
+  EXPECT_NEAR(hs(0, 0) - hs(0, 1), 0.4, 1e-15) << "the tangential component kept";
+  EXPECT_EQ(hs(1, 0), 0.3);
+  EXPECT_EQ(hs(1, 1), -0.1);
+  EXPECT_EQ(hs(2, 0), 0.0);
+  EXPECT_EQ(hs(2, 1), -0.1);
+}
+
 /// A smooth colour circle (tanh profile, width 0.02, R = 0.25) at 64 across: the curvature in the
 /// band is 1/R to 2% and the force points into the droplet with sigma kappa |grad c~|.
 TYPED_TEST(Multiphase, CurvatureOfACircle) {
