@@ -5,7 +5,7 @@
 /// interface its direction is noise), the curvature kappa = -div n^ over the neighbours that have
 /// one, normalised by what the same pairs give for div x (Morris 2000: the sum over a partial
 /// neighbourhood, divided by its share of the full one), and the acceleration
-///   a_i = sigma kappa_i (1/rho) grad c~.
+///   a_i = sigma kappa_i (1/rho) grad c   (c the particles' own colour, surfaceTensionForce).
 /// div of the pairs: sum_j (n^_j - n^_i) . G_i grad W_ij V_j (the corrected gradient's weights,
 /// for which sum over all j of (x_j - x_i) . G_i grad W_ij V_j = Dim).
 #include "PairLoop.hpp"
@@ -73,9 +73,9 @@ void interfaceCurvature(const ExecSpace& space, const Neighborhood<Dim, typename
 
 /// The curvature averaged over the kernel with the weights |n_j| W_ij V_j (the particles nearest
 /// the interface count most: the local curvature carries the lattice's staircase as noise that
-/// grows as 1/dx), and the acceleration sigma kappa_i (1/rho) grad c~ of the rows, with
-/// (1/rho) grad c~ = `weighted` / rho0 taken as the pressure's is (kernels/DensityWeightedGradient.hpp):
-/// where kappa is uniform, p = sigma kappa c~ then balances it in the step's own operators
+/// grows as 1/dx), and the acceleration sigma kappa_i (1/rho) grad c of the rows, with
+/// (1/rho) grad c = `weighted` / rho0 taken as the pressure's is (kernels/DensityWeightedGradient.hpp):
+/// where kappa is uniform, p = sigma kappa c then balances it in the step's own operators
 /// (balanced force, Francois et al. 2006), at any density ratio. kappa and normal: current on ghosts.
 template <class ExecSpace, int Dim, class Kernel>
 void surfaceTensionForce(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, const Kernel& w,

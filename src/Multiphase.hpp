@@ -4,9 +4,11 @@
 /// (Particles::colour, migrated with it); the piece gives the step every particle's density and
 /// viscosity (materials(): the step then fills its pressure and velocity rows with the pair
 /// means of kernels/VariableCoefficientRows.hpp and takes (1/rho) grad p with the same means),
-/// and adds the surface tension in the predictor: the continuum surface force from the
-/// smoothed colour (kernels/SmoothedColour.hpp, InterfaceCurvature.hpp), computed where the
-/// step's geometry is (the midpoint), with the corrected operators.
+/// and adds the surface tension in the predictor: the continuum surface force, its curvature
+/// from the smoothed colour's normals (kernels/SmoothedColour.hpp, InterfaceCurvature.hpp) and
+/// its direction and weight from the particles' own colour (a band half as wide: the oscillating
+/// droplet's period +16.5% with the smoothed one, -3.8% with this, 32 across), computed where
+/// the step's geometry is (the midpoint), with the corrected operators.
 ///
 /// Density and viscosity vary across the interface with the smoothed colour c~ over the
 /// kernel's width, as the force does (Brackbill et al.'s CSF), not with the particles' own
