@@ -1,0 +1,76 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""Two fluids with surface tension (issue: multiphase): the README's tables, measured again.
+Static droplet (drivers/scenes/droplet_2d.yaml) at each resolution and density ratio: the pressure
+jump against Laplace's sigma / R, the capillary number max|u| mu / sigma, the iterations and the
+wall time; the oscillating droplet (drivers/scenes/oscillating_droplet_2d.yaml) at each
+resolution and viscosity: the period against Lamb's, how far it ran (a failure names its step).
+dt is `--dt-factor` (0.5) times the explicit capillary limit sqrt(rho dx^3 / (2 pi sigma)) with rho = 1
+at every density ratio, as `ctest -R multiphase` takes it (the report's dt_over_capillary_limit uses
+the mean density).
+Writes droplet_static.csv and droplet_oscillating.csv into --out.
+
+  perf/droplet_study.py [--static 32,64,128] [--ratios 1,10,1000,0.001] [--oscillating 32,64]
+                        [--viscosities 0.005,0.01,0.02] [--dt-factor 0.5] [--out perf/results]
+"""
+import argparse, math, os, sys
+from runs import run_deck, write_csv
+
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+ap.add_argument("--isph", default=os.path.join(root, "build/drivers/isph"))
+ap.add_argument("--out", default=os.path.join(root, "perf/results"))
+ap.add_argument("--static", default="32,64,128")
+ap.add_argument("--ratios", default="1,10,1000,0.001")
+ap.add_argument("--oscillating", default="32,64")
+ap.add_argument("--viscosities", default="0.005,0.01,0.02")
+ap.add_argument("--dt-factor", type=float, default=0.5)
+a = ap.parse_args()
+env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMP_PROC_BIND="false", OMP_WAIT_POLICY="passive")
+os.makedirs(a.out, exist_ok=True)
+ints = lambda s: [int(v) for v in s.split(",") if v]
+floats = lambda s: [float(v) for v in s.split(",") if v]
+
+
+def dt(n, rho=1.0, sigma=1.0):
+    return a.dt_factor * math.sqrt(rho * (1.0 / n) ** 3 / (2.0 * math.pi * sigma))
+
+
+def common(r, code, err):
+    solver = r["solver"] if r else {}
+    return {"exit": code, "steps": r["steps"] if r else 0, "step_loop_s": r["time"]["step_loop_s"] if r else float("nan"),
+            "poisson_iterations": solver.get("poisson", {}).get("iterations", {}).get("mean", float("nan")),
+            "helmholtz_iterations": solver.get("helmholtz", {}).get("iterations", {}).get("mean", float("nan")),
+            "failure": next((l for l in err.splitlines() if "FAILED:" in l), "")}
+
+
+static = []
+for n in ints(a.static):
+    for ratio in floats(a.ratios):
+        sets = [f"resolution={n}", f"time.dt={dt(n)!r}", f"multiphase.second.density={ratio!r}", "progress.every=0"]
+        code, r, err = run_deck(a.isph, os.path.join(root, "drivers/scenes/droplet_2d.yaml"), sets, env)
+        e = r["error"] if r else {}
+        row = {"across": n, "density_ratio": ratio, "pressure_jump": e.get("laplace", {}).get("pressure_jump", float("nan")),
+               "laplace": e.get("laplace", {}).get("expected", float("nan")), "relative_error": e.get("laplace", {}).get("relative_error", float("nan")),
+               "capillary_number": e.get("capillary_number", float("nan"))}
+        row.update(common(r, code, err))
+        static.append(row)
+        print(f"static {n} across, ratio {ratio:g}: jump {row['pressure_jump']:.5f} ({100 * row['relative_error']:+.2f}%), Ca {row['capillary_number']:.3e}, "
+              f"Poisson {row['poisson_iterations']:.2f}, {row['step_loop_s']:.1f} s {row['failure']}", flush=True)
+if static:
+    write_csv(os.path.join(a.out, "droplet_static.csv"), static)
+
+oscillating = []
+for n in ints(a.oscillating):
+    for nu in floats(a.viscosities):
+        sets = [f"resolution={n}", f"time.dt={dt(n)!r}", f"fluid.viscosity={nu!r}", f"multiphase.second.viscosity={nu!r}", "progress.every=0"]
+        code, r, err = run_deck(a.isph, os.path.join(root, "drivers/scenes/oscillating_droplet_2d.yaml"), sets, env)
+        o = r["error"]["oscillation"] if r else {}
+        row = {"across": n, "viscosity": nu, "period": o.get("period", float("nan")), "lamb_period": o.get("lamb_period", float("nan")),
+               "period_relative_error": o.get("period_relative_error", float("nan")), "zero_crossings": o.get("zero_crossings", 0)}
+        row.update(common(r, code, err))
+        oscillating.append(row)
+        print(f"oscillating {n} across, nu {nu:g}: period {row['period']:.4f} (Lamb {row['lamb_period']:.4f}, {100 * row['period_relative_error']:+.1f}%), "
+              f"{row['zero_crossings']:g} crossings, {row['steps']} steps {row['failure']}", flush=True)
+if oscillating:
+    write_csv(os.path.join(a.out, "droplet_oscillating.csv"), oscillating)
