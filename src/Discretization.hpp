@@ -138,6 +138,11 @@ public:
   void gradient(const Particles<Dim>& P, const Materials& m, const ScalarView<MemSpace>& f, const PointView<Dim, MemSpace>& out) const {
     densityWeightedGradient(ExecSpace(), fluid_, w_, ConstScalarView<MemSpace>(P.volume), G(), m.density, m.rho0, ConstScalarView<MemSpace>(f), out);
   }
+  /// The step's (1/rho) grad f, times rho0: with two fluids (m not null) the pair means' form, else the gradient.
+  void pressureGradient(const Particles<Dim>& P, const Materials* m, const ScalarView<MemSpace>& f, const PointView<Dim, MemSpace>& out) const {
+    if (m) return gradient(P, *m, f, out);
+    gradient(P, f, out);
+  }
   /// Two fluids: the Laplacian's rows (velocity_rows, on entry) into the velocity and pressure
   /// systems' variable-coefficient rows (kernels/VariableCoefficientRows.hpp).
   void variableCoefficients(const Materials& m, const ScalarView<MemSpace>& velocity_rows, const ScalarView<MemSpace>& poisson_rows) const {

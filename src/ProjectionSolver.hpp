@@ -53,11 +53,8 @@ public:
     MPI_Comm_rank(comm, &rank_);
     MPI_Comm_size(comm, &ranks_);
     if (const std::string why = unsupported(mode_); !why.empty()) throw std::invalid_argument(why);
-    for (auto* piece : physics_)
-      if (piece->materials()) materials_ = piece->materials();
+    materials_ = materialsOf(physics_, mode_.two_fluids);
     motion_.setPieces(&physics_);
-    if (mode_.two_fluids != (materials_ != nullptr))
-      throw std::invalid_argument("two fluids need a multiphase piece, and a multiphase piece particles with a colour");
     if (mode_.walled()) disc_.setWalls(s_.wall_distance, s_.wall_min_distance, s_.wall_robin == RobinWalls::BoundaryForce);
     counts_.restore(restart.run);
     if (!restart.boxes.empty()) {  // resume on the partition the checkpoint was written with
@@ -267,10 +264,8 @@ private:
       fail("correction", disc_.refresh(P_));
       disc_.laplacianRows(P_, rows_);
       if (mode_.separatePoissonRows()) copyValues(ExecSpace(), rows_, w_.poisson_rows);  // the pressure's Laplacian, before advection and the mirror
-      if (materials_) {                                                                  // two fluids: the pair means of rho and mu
-        for (auto* piece : physics_) piece->updateMaterials(disc_, P_);
-        disc_.variableCoefficients(*materials_, rows_, w_.poisson_rows);
-      }
+      for (auto* piece : physics_) piece->updateMaterials(disc_, P_);                    // two fluids: rho and mu at the new positions
+      if (materials_) disc_.variableCoefficients(*materials_, rows_, w_.poisson_rows);   // and their pair means in the rows
     } else {
       copyValues(ExecSpace(), w_.poisson_rows, rows_);  // fluid rows: the Laplacian (wall rows are emptied by the mirror's fold)
     }
@@ -285,7 +280,7 @@ private:
     const int n = P_.n_owned;
     const double dt = s_.dt, theta = s_.theta, dt_rho = s_.dt / s_.density;
     disc_.halo().update(P_.p);
-    pressureGradient(P_.p);
+    disc_.pressureGradient(P_, materials_, P_.p, w_.grad);
     copyRowsTwice<Dim>(ExecSpace(), n, P_.u, w_.ustar_cols, w_.un);  // u^n is also the initial guess
     if (!mode_.implicitViscous()) {                                  // for comparison: u* = u^n + dt nu L u^n - dt/rho grad p^n
       disc_.halo().update(P_.u);
@@ -332,7 +327,7 @@ private:
     if (s_.singularPoisson()) removeWeightedMean(Kokkos::subview(w_.dp_cols, Kokkos::ALL(), 0));
     addPressureIncrement(ExecSpace(), P_.n_owned, w_.dp_cols, w_.dp, P_.p);
     disc_.halo().update(w_.dp);
-    pressureGradient(w_.dp);
+    disc_.pressureGradient(P_, materials_, w_.dp, w_.grad);
     correctVelocity(ExecSpace(), nf, s_.dt / s_.density, w_.ustar_cols, cpoints(w_.grad), P_.u);
     if (s_.singularPoisson()) removeWeightedMean(P_.p);  // report pressure with zero mean
     disc_.halo().update(P_.u);
@@ -347,12 +342,6 @@ private:
     double dmax = constraintResidualMax(ExecSpace(), nf, constraintHalfDt(), ConstScalarView<MemSpace>(w_.div), ctensor(w_.grad_u));
     MPI_Allreduce(MPI_IN_PLACE, &dmax, 1, MPI_DOUBLE, MPI_MAX, comm_);
     divergence_ = max_speed_ > 0.0 ? dmax * disc_.kernel().h / max_speed_ : 0.0;
-  }
-
-  /// rho0 (1/rho) grad f into w_.grad (f's ghosts current): with one fluid the corrected gradient.
-  void pressureGradient(const ScalarView<MemSpace>& f) {
-    if (materials_) return disc_.gradient(P_, *materials_, f, w_.grad);
-    disc_.gradient(P_, f, w_.grad);
   }
 
   /// Walls: the velocity rows with the mirror folded in (and its known part), and the pressure

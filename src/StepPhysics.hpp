@@ -10,6 +10,7 @@
 #include "Discretization.hpp"
 #include "LinearSystems.hpp"
 #include "Yaml.hpp"
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -45,5 +46,15 @@ public:
 };
 
 template <int Dim, class Kernel> using PhysicsList = std::vector<StepPhysics<Dim, Kernel>*>;
+
+/// The materials of the piece that provides them (the last one), or none: one fluid; two fluids
+/// (particles with a colour) need such a piece, and such a piece needs them.
+template <int Dim, class Kernel> const Materials* materialsOf(const PhysicsList<Dim, Kernel>& pieces, bool two_fluids) {
+  const Materials* m = nullptr;
+  for (auto* piece : pieces)
+    if (piece->materials()) m = piece->materials();
+  if (two_fluids != (m != nullptr)) throw std::invalid_argument("two fluids need a multiphase piece, and a multiphase piece particles with a colour");
+  return m;
+}
 
 }  // namespace Isph
