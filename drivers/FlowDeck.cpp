@@ -124,7 +124,7 @@ BenchmarkSettings readBenchmarkKeys(const Teuchos::ParameterList& b) {
   return s;
 }
 
-/// discretization.operators and .order; MLS only where no wall mirror is needed.
+/// discretization.operators and .order; MLS with every wall but the boundary-force slip walls.
 void readDiscretizationKeys(const Teuchos::ParameterList& d, FlowSettings& s) {
   const auto& k = d.sublist("discretization");
   const int order = k.get<int>("order");
@@ -133,8 +133,8 @@ void readDiscretizationKeys(const Teuchos::ParameterList& d, FlowSettings& s) {
     return;
   }
   require(order >= 2 && order <= 4, "discretization.order must be 2, 3 or 4 for mls operators, got " + std::to_string(order));
-  require(!d.isSublist("walls"),
-          "discretization.operators: mls is available in periodic scenes (taylor_green_2d, abc_3d, bench_3d) so far: walls need sph_corrected");
+  require(!d.isSublist("walls") || d.sublist("walls").get<std::string>("robin") != "boundary_force",
+          "discretization.operators: mls sees slip walls through the mirror: walls.robin: boundary_force needs sph_corrected");
   s.mls_order = order;
 }
 
@@ -159,8 +159,8 @@ void flowParameters(Teuchos::ParameterList& p, double viscosity, double time_end
   p.sublist("kernel").set("h_over_dx", 1.5, "smoothing length h in spacings (support 2h)");
   p.sublist("discretization")
       .set("operators", std::string("sph_corrected"),
-           "sph_corrected (the corrected SPH gradient and Laplacian, second order) or mls (moving least squares of discretization.order; periodic "
-           "scenes so far)");
+           "sph_corrected (the corrected SPH gradient and Laplacian, second order) or mls (moving least squares of discretization.order; walls "
+           "through the same mirror, not with walls.robin: boundary_force)");
   p.sublist("discretization").set("order", 2, "polynomial order of the mls operators: 2, 3 or 4 (gradient error O(dx^order), Laplacian O(dx^(order-1)))");
   p.sublist("neighbors")
       .set(

@@ -6,37 +6,28 @@
 /// divergence the projection constrains; mirroredGradientAndDivergence() also gives the
 /// divergence of a second field from the same pass.
 #include "PairLoop.hpp"
-#include "WallMirror.hpp"
+#include "MirroredWalls.hpp"
 
 namespace Isph {
 
 namespace Detail {
-/// Sums s[n][c] = sum_j gamma_ij (u_j - u_i)_c W'/r r_n V_j for row i (gamma: the mirror's
-/// factor, 1 for fluid neighbours), and t[n][c] the same for a second field v when Second.
+/// Sums s[n][c] = sum_j (u_j - u_i)_c W'/r r_n V_j for row i, a wall neighbour's difference seen
+/// through the mirror (MirroredWalls), and t[n][c] the same for a second field v when Second.
 template <bool Second, int Dim, class MemSpace, class Kernel>
-KOKKOS_INLINE_FUNCTION void mirroredMoments(const Neighborhood<Dim, MemSpace>& nb, const Kernel& w, const WallMirror& mirror,
-                                            const Kokkos::View<const int*, MemSpace>& kind, const ConstScalarView<MemSpace>& depth,
-                                            const ConstScalarView<MemSpace>& slip, const ConstPointView<Dim, MemSpace>& normal,
+KOKKOS_INLINE_FUNCTION void mirroredMoments(const Neighborhood<Dim, MemSpace>& nb, const Kernel& w, const MirroredWalls<Dim, MemSpace>& walls,
                                             const ConstScalarView<MemSpace>& volume, const ConstPointView<Dim, MemSpace>& u,
                                             const ConstPointView<Dim, MemSpace>& v, int i, double (&s)[Dim][Dim], double (&t)[Dim][Dim]) {
   nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
     const double wv = w.derivativeOverR(rn) * volume(j);
     double du[Dim], dv[Dim];
     for (int c = 0; c < Dim; ++c) {
-      du[c] = u(j, c) - u(i, c);  // a fluid neighbour's difference
+      du[c] = u(j, c) - u(i, c);
       dv[c] = Second ? v(j, c) - v(i, c) : 0.0;
     }
-    if (kind(j) != 0) {  // a wall's: through the mirror, its normal part as at a no-slip wall
-      double nr = 0.0, n[Dim];
-      for (int a = 0; a < Dim; ++a) {
-        n[a] = normal(j, a);
-        nr += n[a] * r[a];
-      }
-      const double d_i = mirror.distance(depth(i), nr, depth(j));
-      const double alpha = mirror.alpha(d_i, depth(j), slip(j)), alpha_n = mirror.alphaNormal(d_i, depth(j), slip(j));
-      WallMirror::mirroredDifference<Dim>(alpha, alpha_n, du, n, du);
-      if (Second) WallMirror::mirroredDifference<Dim>(alpha, alpha_n, dv, n, dv);
-    }
+    if constexpr (Second)
+      walls.see(i, j, r, du, dv);
+    else
+      walls.see(i, j, r, du);
     for (int c = 0; c < Dim; ++c)
       for (int n = 0; n < Dim; ++n) {
         s[n][c] += du[c] * wv * r[n];
@@ -54,10 +45,11 @@ void mirroredVelocityGradient(const ExecSpace& space, const Neighborhood<Dim, ty
                               const ConstScalarView<typename ExecSpace::memory_space>& volume, const ConstTensorView<Dim, typename ExecSpace::memory_space>& G,
                               const ConstPointView<Dim, typename ExecSpace::memory_space>& u, const TensorView<Dim, typename ExecSpace::memory_space>& gu) {
   using Mem = typename ExecSpace::memory_space;
+  const MirroredWalls<Dim, Mem> walls{mirror, kind, depth, slip, normal};
   Kokkos::parallel_for(
       "Isph::MirroredVelocityGradient", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
         double s[Dim][Dim] = {}, unused[Dim][Dim];
-        Detail::mirroredMoments<false, Dim, Mem>(nb, w, mirror, kind, depth, slip, normal, volume, u, u, i, s, unused);
+        Detail::mirroredMoments<false, Dim, Mem>(nb, w, walls, volume, u, u, i, s, unused);
         for (int a = 0; a < Dim; ++a)
           for (int c = 0; c < Dim; ++c) {
             double g = 0.0;
@@ -80,10 +72,11 @@ void mirroredGradientAndDivergence(const ExecSpace& space, const Neighborhood<Di
                                    const ConstPointView<Dim, typename ExecSpace::memory_space>& u, const TensorView<Dim, typename ExecSpace::memory_space>& gu,
                                    const ConstPointView<Dim, typename ExecSpace::memory_space>& v, const ScalarView<typename ExecSpace::memory_space>& div) {
   using Mem = typename ExecSpace::memory_space;
+  const MirroredWalls<Dim, Mem> walls{mirror, kind, depth, slip, normal};
   Kokkos::parallel_for(
       "Isph::MirroredGradientAndDivergence", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
         double s[Dim][Dim] = {}, t[Dim][Dim] = {};
-        Detail::mirroredMoments<true, Dim, Mem>(nb, w, mirror, kind, depth, slip, normal, volume, u, v, i, s, t);
+        Detail::mirroredMoments<true, Dim, Mem>(nb, w, walls, volume, u, v, i, s, t);
         double d = 0.0;
         for (int a = 0; a < Dim; ++a) {
           double trace = 0.0;

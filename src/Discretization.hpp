@@ -170,7 +170,10 @@ public:
   }
   /// Velocity gradient gu(i, a, c) = d_a u_c, wall neighbours (if any) seen through the mirror.
   void velocityGradient(const Particles<Dim>& P, const PointView<Dim, MemSpace>& u, const TensorView<Dim, MemSpace>& out) const {
-    if (mls_) return mls_->velocityGradient(fluid_, w_, u, out);
+    if (mls_) {
+      const auto walls = mirroredWalls(P);
+      return mls_->velocityGradient(fluid_, w_, walls_ ? &walls : nullptr, u, out);
+    }
     mirroredVelocityGradient(ExecSpace(), fluid_, w_, mirror_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.depth),
                              ConstScalarView<MemSpace>(P.slip), ConstPointView<Dim, MemSpace>(P.normal), ConstScalarView<MemSpace>(P.volume), G(),
                              ConstPointView<Dim, MemSpace>(u), out);
@@ -178,7 +181,10 @@ public:
   /// velocityGradient() of u and the divergence of v (walls: through the mirror) in one pass.
   void gradientAndDivergence(const Particles<Dim>& P, const PointView<Dim, MemSpace>& u, const TensorView<Dim, MemSpace>& gu, const PointView<Dim, MemSpace>& v,
                              const ScalarView<MemSpace>& div) const {
-    if (mls_) return mls_->gradientAndDivergence(fluid_, w_, u, gu, v, div);
+    if (mls_) {
+      const auto walls = mirroredWalls(P);
+      return mls_->gradientAndDivergence(fluid_, w_, walls_ ? &walls : nullptr, u, gu, v, div);
+    }
     mirroredGradientAndDivergence(ExecSpace(), fluid_, w_, mirror_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.depth),
                                   ConstScalarView<MemSpace>(P.slip), ConstPointView<Dim, MemSpace>(P.normal), ConstScalarView<MemSpace>(P.volume), G(),
                                   ConstPointView<Dim, MemSpace>(u), gu, ConstPointView<Dim, MemSpace>(v), div);
@@ -235,6 +241,12 @@ public:
   }
 
 private:
+  /// The wall particles as the pair loops see them (walled scenes).
+  MirroredWalls<Dim, MemSpace> mirroredWalls(const Particles<Dim>& P) const {
+    return {mirror_, Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.depth), ConstScalarView<MemSpace>(P.slip),
+            ConstPointView<Dim, MemSpace>(P.normal)};
+  }
+
   Halo<Dim> halo_;
   Kernel w_;
   double skin_;

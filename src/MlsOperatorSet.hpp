@@ -3,8 +3,9 @@
 /// \brief The MLS operators as the discretization's alternative to the corrected SPH ones
 /// (discretization.operators: mls): the fit of order 2, 3 or 4 (a run's order is chosen once)
 /// refreshed with the geometry, and the operators the step applies, with the same signatures
-/// as Discretization's. Periodic scenes so far: the wall mirror is folded into the corrected
-/// operators only.
+/// as Discretization's. With walls, the velocity gradient sees a wall neighbour through the mirror
+/// (MirroredWalls, as the corrected operators do); the matrix rows' wall pairs are folded by the
+/// discretization (kernels/WallRows.hpp), whatever operator filled them.
 #include "Particles.hpp"
 #include <kernels/MlsConvectionRows.hpp>
 #include <kernels/MlsDivergence.hpp>
@@ -59,13 +60,21 @@ public:
   void laplacian(const Neighborhood<Dim, MemSpace>& nb, const Kernel& w, const ScalarView<MemSpace>& f, const ScalarView<MemSpace>& out) const {
     visit([&](const auto& ops) { mlsLaplacian(ExecSpace(), nb, w, ops, ConstScalarView<MemSpace>(f), out); });
   }
-  void velocityGradient(const Neighborhood<Dim, MemSpace>& nb, const Kernel& w, const PointView<Dim, MemSpace>& u, const TensorView<Dim, MemSpace>& out) const {
-    visit([&](const auto& ops) { mlsVelocityGradient(ExecSpace(), nb, w, ops, ConstPointView<Dim, MemSpace>(u), out); });
-  }
-  void gradientAndDivergence(const Neighborhood<Dim, MemSpace>& nb, const Kernel& w, const PointView<Dim, MemSpace>& u, const TensorView<Dim, MemSpace>& gu,
-                             const PointView<Dim, MemSpace>& v, const ScalarView<MemSpace>& div) const {
+  /// walls: null in periodic scenes.
+  void velocityGradient(const Neighborhood<Dim, MemSpace>& nb, const Kernel& w, const MirroredWalls<Dim, MemSpace>* walls, const PointView<Dim, MemSpace>& u,
+                        const TensorView<Dim, MemSpace>& out) const {
     visit([&](const auto& ops) {
-      mlsGradientAndDivergence(ExecSpace(), nb, w, ops, ConstPointView<Dim, MemSpace>(u), gu, ConstPointView<Dim, MemSpace>(v), div);
+      if (walls) return mlsVelocityGradient(ExecSpace(), nb, w, ops, ConstPointView<Dim, MemSpace>(u), out, *walls);
+      mlsVelocityGradient(ExecSpace(), nb, w, ops, ConstPointView<Dim, MemSpace>(u), out);
+    });
+  }
+  void gradientAndDivergence(const Neighborhood<Dim, MemSpace>& nb, const Kernel& w, const MirroredWalls<Dim, MemSpace>* walls,
+                             const PointView<Dim, MemSpace>& u, const TensorView<Dim, MemSpace>& gu, const PointView<Dim, MemSpace>& v,
+                             const ScalarView<MemSpace>& div) const {
+    visit([&](const auto& ops) {
+      const ConstPointView<Dim, MemSpace> cu(u), cv(v);
+      if (walls) return mlsGradientAndDivergence(ExecSpace(), nb, w, ops, cu, gu, cv, div, *walls);
+      mlsGradientAndDivergence(ExecSpace(), nb, w, ops, cu, gu, cv, div);
     });
   }
   void laplacianRows(const Neighborhood<Dim, MemSpace>& nb, const Kernel& w, const ScalarView<MemSpace>& coeff) const {

@@ -82,7 +82,7 @@ cases = [
     ([tg, "--set", "discretization.operators=mls", "--set", "discretization.order=5"], "discretization.order must be 2, 3 or 4 for mls"),
     ([tg, "--set", "discretization.operators=mls", "--set", "discretization.order=4", "--set", "kernel.h_over_dx=1.0"],
      "fewer than the 14 monomials of discretization.order 4"),
-    ([poiseuille, "--set", "discretization.operators=mls"], "discretization.operators: mls is available in periodic scenes"),
+    ([poiseuille, "--set", "discretization.operators=mls", "--set", "walls.robin=boundary_force"], "walls.robin: boundary_force needs sph_corrected"),
     ([tg, "--set", "solver.poisson.solver=CGS"], "solver.poisson.solver must be GMRES or CG"),
     ([tg, "--set", "solver.helmholtz.preconditioner.reuse=always"], "preconditioner.reuse must be refresh, keep or rebuild"),
     ([tg, "--set", "solver.poisson.MueLu.reuse: type=tP"], "with preconditioner.reuse refresh it must be RAP"),

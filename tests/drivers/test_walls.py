@@ -15,6 +15,10 @@ usage: test_walls.py ISPH SCENES_DIR MODE, MODE one of
   stiff     walled boxes at 99x the explicit viscous limit: a closed box under a body force stays
             at rest; the cavity (CFL 88) reaches Ghia's profile within 0.05
   leave_out periodic scenes do no wall work; one rank does no repartitioning
+  mls       the MLS operators with walls (the mirror): poiseuille second order at m = 2 and 4, m = 4
+            at least 3x more accurate than sph_corrected at 32 across; couette to 1e-5; the cylinder
+            array's drag within 1% of sph_corrected's; the 3D duct at m = 4 below sph_corrected;
+            2 ranks = 1 rank
 """
 import math, os, shutil, subprocess, sys, tempfile
 import yaml
@@ -217,6 +221,41 @@ elif mode == "leave_out":
     ph = r["time"]["phases"]
     check(code == 0 and ph["walls"]["max"] > 0.0 and r["wall_particles"] > 0, f"walled scene: wall phase {ph['walls']['max']:.4f} s, {r['wall_particles']} wall particles")
     check(ph["repartition"]["max"] == 0.0, "walled scene on one rank: no repartitioning")
+
+elif mode == "mls":
+    def err_of(scene, sets, np=None):
+        code, r, err = run(isph, deck(scene), quiet + sets, np=np)
+        check(code == 0 and r is not None and r["valid"], f"{scene} {' '.join(sets)} runs (exit {code}) {err[-300:] if code else ''}")
+        return r if code == 0 and r is not None else None
+    mls = lambda m: ["discretization.operators=mls", f"discretization.order={m}"]
+    e = {}
+    for label, sets in (("sph", []), ("mls2", mls(2)), ("mls4", mls(4))):
+        for res in (16, 32):
+            r = err_of("poiseuille_2d", sets + [f"resolution={res}"])
+            e[label, res] = r["error"]["velocity_rms_relative"] if r else float("nan")
+        print(f"  poiseuille {label}: {e[label, 16]:.3e} / {e[label, 32]:.3e} at 16 / 32, order {order(e[label, 16], e[label, 32], 16, 32):.2f}")
+    for label in ("mls2", "mls4"):
+        p = order(e[label, 16], e[label, 32], 16, 32)
+        check(p >= 1.8, f"poiseuille with walls, {label}: order {p:.2f} >= 1.8")
+    check(e["mls4", 32] * 3 < e["sph", 32], f"poiseuille at 32: mls4 {e['mls4', 32]:.3e} at least 3x below sph_corrected {e['sph', 32]:.3e}")
+    for label in ("mls2", "mls4"):
+        r = err_of("couette_2d", mls(int(label[-1])) + ["resolution=20"])
+        if r:
+            check(r["error"]["velocity_rms_relative"] < 1e-5, f"couette, {label}: {r['error']['velocity_rms_relative']:.3e} < 1e-5 (a linear profile)")
+    drag = {}
+    for label, sets in (("sph", []), ("mls2", mls(2))):
+        r = err_of("cylinder_array_2d", sets + ["cylinder.solid_fraction=0.1"])
+        drag[label] = r["error"]["drag"]["F_over_mu_U"] if r else float("nan")
+    check(abs(drag["mls2"] - drag["sph"]) <= 0.01 * drag["sph"], f"cylinder array drag, mls2 {drag['mls2']:.4f} within 1% of sph_corrected {drag['sph']:.4f}")
+    duct = {}
+    for label, sets in (("sph", []), ("mls4", mls(4))):
+        r = err_of("duct_3d", sets + ["resolution=14"])
+        duct[label] = r["error"]["velocity_rms_relative"] if r else float("nan")
+    check(duct["mls4"] < duct["sph"], f"3D duct at 14 across: mls4 {duct['mls4']:.3e} below sph_corrected {duct['sph']:.3e}")
+    r2 = err_of("poiseuille_2d", mls(4) + ["resolution=16"], np=2)
+    if r2:
+        a, b = e["mls4", 16], r2["error"]["velocity_rms_relative"]
+        check(abs(a - b) <= 1e-8 * a, f"poiseuille mls4 at 16: 2 ranks {b:.10e} = 1 rank {a:.10e} (1e-8)")
 
 else:
     sys.exit(f"unknown mode {mode}")

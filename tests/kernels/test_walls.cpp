@@ -3,12 +3,15 @@
 // lattice channel periodic in x with wall layers below y = 0 and above y = 1; the pressure's
 // Neumann rows keep constants; nothing passes a free-slip wall; the Holmes distance of the first layer is close to dx/2; a
 // scalar's Dirichlet and Neumann walls are exact for linear profiles, and the Poisson-Boltzmann
-// Newton system is what it says at one.
+// Newton system is what it says at one. The MLS operators see the walls through the same mirror:
+// exact for those profiles at every order.
 #include "Spaces.hpp"
 #include <kernels/CorrectedLaplacian.hpp>
 #include <kernels/GradientCorrection.hpp>
 #include <kernels/LaplacianCorrection.hpp>
 #include <kernels/MirroredVelocityGradient.hpp>
+#include <kernels/MlsLaplacian.hpp>
+#include <kernels/MlsVelocityGradient.hpp>
 #include <kernels/NeighborList.hpp>
 #include <kernels/ParticleShift.hpp>
 #include <kernels/PoissonBoltzmann.hpp>
@@ -182,6 +185,58 @@ TYPED_TEST(WallTest, NothingPassesAFreeSlipWall) {
   for (int i = 0; i < c.n_fluid; ++i)
     worst = std::max({worst, std::abs(hg(i, 1, 1) - 1.0), std::abs(hg(i, 0, 0)), std::abs(hg(i, 0, 1)), std::abs(hg(i, 1, 0))});
   EXPECT_LT(worst, 1e-9) << "d_y u_y = 1 up to the floor, nothing else";
+}
+
+/// The MLS operators of Order through the mirror, on u = (a + y, 0) between no-slip walls moving
+/// with it (Couette): the velocity gradient and the folded Laplacian rows exact, as the corrected
+/// ones (checkMirrorExact), since the mirrored values lie on the profile and the fit reproduces it.
+template <class Space, int Order> void checkMlsMirrorExact() {
+  using Mem = typename Space::memory_space;
+  Channel<Space> c(16, 0.0, 0.0, -1.0, 1.0, -1.0);
+  Space space;
+  MlsOperators<2, Order, Mem> ops(c.n_fluid, c.w.radius());
+  EXPECT_EQ(computeMlsFit(space, c.nb, c.w, ops).rows, 0);
+  const WallMirror mirror{0.25 * c.dx, true};
+  const MirroredWalls<2, Mem> walls{mirror, Kokkos::View<const int*, Mem>(c.kind), ConstScalarView<Mem>(c.depth), ConstScalarView<Mem>(c.slip),
+                                    ConstPointView<2, Mem>(c.normal)};
+  TensorView<2, Mem> gu("Isph::Test::gu", c.n_fluid);
+  PointView<2, Mem> v("Isph::Test::v", c.total);  // v = (0, y): div v = 1 up to the walls, whose normal part is no-slip's
+  ScalarView<Mem> div("Isph::Test::div", c.n_fluid);
+  auto hv = Kokkos::create_mirror_view(v);
+  auto hx = IsphTest::toHost(c.x);
+  auto hkind = IsphTest::toHost(c.kind);
+  for (int k = 0; k < c.total; ++k) hv(k, 1) = hkind(k) == 0 ? hx(k, 1) : (hx(k, 1) < 0.0 ? 0.0 : 1.0);
+  Kokkos::deep_copy(v, hv);
+  mlsGradientAndDivergence(space, c.nb, c.w, ops, ConstPointView<2, Mem>(c.u), gu, ConstPointView<2, Mem>(v), div, walls);
+  ScalarView<Mem> rows("Isph::Test::rows", c.list.numPairs());
+  mlsLaplacianCoefficients(space, c.nb, c.w, ops, rows);
+  PointView<2, Mem> known("Isph::Test::known", c.n_fluid);
+  foldMirroredWalls(space, c.nb, c.n_fluid, mirror, Kokkos::View<const int*, Mem>(c.kind), ConstScalarView<Mem>(c.depth), ConstScalarView<Mem>(c.slip),
+                    ConstPointView<2, Mem>(c.normal), ConstPointView<2, Mem>(c.u), rows, known);
+  auto hg = IsphTest::toHost(gu);
+  auto hd = IsphTest::toHost(div);
+  auto hr = IsphTest::toHost(rows);
+  auto hk = IsphTest::toHost(known);
+  auto hu = IsphTest::toHost(c.u);
+  auto off = IsphTest::toHost(c.list.offset);
+  auto idx = IsphTest::toHost(c.list.index);
+  double worst_grad = 0.0, worst_div = 0.0, worst_lap = 0.0;
+  for (int i = 0; i < c.n_fluid; ++i) {
+    worst_grad = std::max({worst_grad, std::abs(hg(i, 1, 0) - 1.0), std::abs(hg(i, 0, 0)), std::abs(hg(i, 0, 1)), std::abs(hg(i, 1, 1))});
+    worst_div = std::max(worst_div, std::abs(hd(i) - 1.0));
+    double lap = hk(i, 0);
+    for (size_t k = off(i); k < off(i + 1); ++k) lap += hr(k) * hu(idx(k), 0);
+    worst_lap = std::max(worst_lap, std::abs(lap));
+  }
+  EXPECT_LT(worst_grad, 1e-9) << "order " << Order << ": the mirrored MLS gradient of a profile linear in the wall distance";
+  EXPECT_LT(worst_div, 1e-9) << "order " << Order << ": the mirrored MLS divergence";
+  EXPECT_LT(worst_lap, 1e-6) << "order " << Order << ": the folded MLS Laplacian of a linear profile (coefficients ~ 1/dx^2 = 256)";
+}
+
+TYPED_TEST(WallTest, MlsOperatorsSeeWallsThroughTheMirror) {
+  checkMlsMirrorExact<TypeParam, 2>();
+  checkMlsMirrorExact<TypeParam, 3>();
+  checkMlsMirrorExact<TypeParam, 4>();
 }
 
 TYPED_TEST(WallTest, NeumannRowsKeepConstantsAndHolmesFindsTheFirstLayer) {

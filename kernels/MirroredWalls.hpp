@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \brief The walls as a pair loop over a fluid row sees them: a wall neighbour j's velocity
+/// difference u_j - u_i through the mirror (WallMirror: Morris' alpha tangentially, the no-slip
+/// alpha along the wall normal), from the particles' kind, depth, slip and normal. Shared by the
+/// corrected SPH velocity gradient (MirroredVelocityGradient.hpp) and the MLS one
+/// (MlsVelocityGradient.hpp), so both operators see a wall alike.
+#include "Types.hpp"
+#include "WallMirror.hpp"
+
+namespace Isph {
+
+template <int Dim, class MemSpace> struct MirroredWalls {
+  WallMirror mirror{0.0};
+  Kokkos::View<const int*, MemSpace> kind;
+  ConstScalarView<MemSpace> depth, slip;
+  ConstPointView<Dim, MemSpace> normal;
+
+  KOKKOS_INLINE_FUNCTION bool isWall(int j) const { return kind(j) != 0; }
+  /// The mirror's factors for the pair (i, j), r = x_i - x_j: alpha, alpha_n and j's normal.
+  KOKKOS_INLINE_FUNCTION void factors(int i, int j, const double (&r)[Dim], double& alpha, double& alpha_n, double (&n)[Dim]) const {
+    double nr = 0.0;
+    for (int a = 0; a < Dim; ++a) {
+      n[a] = normal(j, a);
+      nr += n[a] * r[a];
+    }
+    const double d_i = mirror.distance(depth(i), nr, depth(j));
+    alpha = mirror.alpha(d_i, depth(j), slip(j));
+    alpha_n = mirror.alphaNormal(d_i, depth(j), slip(j));
+  }
+  /// du = u_j - u_i on entry; on return what i sees if j is a wall (else unchanged).
+  KOKKOS_INLINE_FUNCTION void see(int i, int j, const double (&r)[Dim], double (&du)[Dim]) const {
+    if (!isWall(j)) return;
+    double alpha, alpha_n, n[Dim];
+    factors(i, j, r, alpha, alpha_n, n);
+    WallMirror::mirroredDifference<Dim>(alpha, alpha_n, du, n, du);
+  }
+  /// The same for two fields at once (one evaluation of the factors).
+  KOKKOS_INLINE_FUNCTION void see(int i, int j, const double (&r)[Dim], double (&du)[Dim], double (&dv)[Dim]) const {
+    if (!isWall(j)) return;
+    double alpha, alpha_n, n[Dim];
+    factors(i, j, r, alpha, alpha_n, n);
+    WallMirror::mirroredDifference<Dim>(alpha, alpha_n, du, n, du);
+    WallMirror::mirroredDifference<Dim>(alpha, alpha_n, dv, n, dv);
+  }
+};
+
+/// No walls: every neighbour is seen at its own value.
+struct NoWalls {
+  template <int Dim> KOKKOS_INLINE_FUNCTION void see(int, int, const double (&)[Dim], double (&)[Dim]) const {}
+  template <int Dim> KOKKOS_INLINE_FUNCTION void see(int, int, const double (&)[Dim], double (&)[Dim], double (&)[Dim]) const {}
+};
+
+}  // namespace Isph
