@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // A Kokkos Tools library (not linked into isph): time per kernel label, and the live bytes per
-// View label at the high-water mark of all Kokkos allocations (isph's, Tpetra's, MueLu's).
+// View label at the high-water mark of all Kokkos allocations (isph's, Tpetra's, MueLu's), and
+// the allocations made inside the step's phases (Isph::phase::*), by label: count and bytes.
 // Printed to stderr at exit. STREAM's buffers (Isph::Stream::*) are left out: they are allocated
 // after the step's peak. The allocation figures count what was allocated, not what was touched
 // (peak resident memory can be lower).
@@ -26,8 +27,9 @@ struct Profile {
   uint64_t next_id = 1;
   std::vector<std::string> regions;  // the open profiling regions (isph's phases)
   std::vector<Clock::time_point> region_start;
-  std::map<std::string, std::pair<double, long>> region;  // seconds and calls by region path (inclusive)
-  std::string last_kernel, peak_where;                    // the last kernel begun; where the peak was
+  std::map<std::string, std::pair<double, long>> region;        // seconds and calls by region path (inclusive)
+  std::string last_kernel, peak_where;                          // the last kernel begun; where the peak was
+  std::map<std::string, std::pair<long, long long>> in_phases;  // allocations inside a phase region: count, bytes by label
 
   template <class T> static std::vector<std::pair<T, std::string>> largest(const std::vector<std::pair<T, std::string>>& v, size_t count) {
     auto s = v;
@@ -53,6 +55,10 @@ struct Profile {
       if (b > 0) m.push_back({b, name.empty() ? "(no label)" : name});
     std::fprintf(stderr, "kokkos_profile: %.1f MB of Kokkos allocations at their peak (%s); the largest:\n", peak / 1e6, peak_where.c_str());
     for (const auto& [b, name] : largest(m, 25)) std::fprintf(stderr, "kokkos_profile: %9.1f MB  %s\n", b / 1e6, name.c_str());
+    std::vector<std::pair<long long, std::string>> a;
+    for (const auto& [name, e] : in_phases) a.push_back({e.second, (name.empty() ? "(no label)" : name) + " x" + std::to_string(e.first)});
+    std::fprintf(stderr, "kokkos_profile: allocations inside the step's phases (rebuilds included), by label:\n");
+    for (const auto& [b, name] : largest(a, 12)) std::fprintf(stderr, "kokkos_profile: %9.3f MB  %s\n", b / 1e6, name.c_str());
   }
 };
 Profile profile;
@@ -117,6 +123,11 @@ void kokkosp_allocate_data(SpaceHandle, const char* label, const void* ptr, uint
   profile.live[name] += static_cast<long long>(size);
   profile.ptr[ptr] = {name, static_cast<long long>(size)};
   profile.total += static_cast<long long>(size);
+  if (!profile.regions.empty() && profile.regions.front().rfind("Isph::phase::", 0) == 0) {
+    auto& e = profile.in_phases[name];
+    ++e.first;
+    e.second += static_cast<long long>(size);
+  }
   if (profile.total > profile.peak) {
     profile.peak = profile.total;
     profile.at_peak = profile.live;

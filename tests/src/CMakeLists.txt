@@ -12,7 +12,7 @@ isph_add_gtest(linear_systems
 isph_add_gtest(step_hygiene
   SOURCES MpiMain.cpp test_step_hygiene.cpp
   LIBS isph_core
-  RANKS 1 2
+  RANKS 1 2 4
   LABELS src)
 isph_add_gtest(voxel_image
   SOURCES test_voxel_image.cpp

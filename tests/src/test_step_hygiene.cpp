@@ -93,10 +93,22 @@ template <class Solver> void checkTwoSteps(Solver& solver) {
     for (const auto& a : allowed_copies) ok = ok || what == a.first;
     if (!ok) ADD_FAILURE() << "deep copy in a time step: " << what << " (" << size << " bytes)";
   }
+  // The step's new matrices (a new pattern every step) import into column-Map vectors of their
+  // own at their first products: Tpetra allocates those vectors ("MV::DualView", above) and their
+  // 'exports' / 'imports' buffers (CrsGraph::setAllIndices takes a graph's indices once, so no
+  // matrix can keep them across patterns). Those buffers hold a value per vector (up to Dim = 2)
+  // and ghost: a rank imports its own ghosts and exports the other ranks' ghosts it owns, at most
+  // all of theirs. Nothing bigger may appear under those labels.
+  const auto& P = solver.particles();
+  long long ghosts[2] = {P.n_ghost, P.n_ghost};  // this rank's, everybody's
+  MPI_Allreduce(MPI_IN_PLACE, &ghosts[1], 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+  const long long others = std::max(ghosts[0], ghosts[1] - ghosts[0]);
+  const std::uint64_t halo_bytes = sizeof(double) * 2 * static_cast<std::uint64_t>(others);
   for (const auto& [label, size] : events.large_allocations) {
     bool ok = false;
     for (const auto& a : allowed_allocations) ok = ok || label.rfind(a.first, 0) == 0;
-    ok = ok || (label == "dst" && size <= offsets_bytes);  // the row offsets' host mirror (above)
+    ok = ok || (label == "dst" && size <= offsets_bytes);                           // the row offsets' host mirror (above)
+    ok = ok || ((label == "exports" || label == "imports") && size <= halo_bytes);  // the new matrices' import buffers
     if (!ok) ADD_FAILURE() << "allocation in a time step: '" << label << "' " << size << " bytes";
   }
 }
@@ -139,12 +151,9 @@ TEST(StepHygiene, MlsOperators) {
   taylorGreen(4);
 }
 TEST(StepHygiene, AleParticles) {
-  int ranks = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  // found, not fixed: on 2 and 4 ranks every ALE step allocates Tpetra's 'exports' and 'imports'
-  // (4,608 and 5,120 bytes here, after 1 or 2 warm-up steps alike); periodic fixed particles,
-  // Lagrangian ones with shifting, and walled moving ones do not
-  if (ranks > 1) GTEST_SKIP() << "known defect: an ALE step on more than one rank allocates Tpetra 'exports'/'imports'";
+  // on 2 and 4 ranks its step allocates Tpetra's 'exports' and 'imports' above 4 KiB (4,608 and
+  // 5,120 bytes: the new matrices' import buffers, checkTwoSteps); the Lagrangian case's halo is
+  // thinner (skin dx, not 2 dx), so its buffers stay below the 4 KiB the check looks at
   taylorGreen(0, Motion::Ale);
 }
 
