@@ -12,6 +12,7 @@
 #include "StepPhysics.hpp"
 #include "StepWork.hpp"
 #include <kernels/Advection.hpp>
+#include <kernels/FieldChecks.hpp>
 #include <kernels/ParticleShift.hpp>
 #include <kernels/ShiftCorrection.hpp>
 #include <kernels/StepStart.hpp>
@@ -38,10 +39,21 @@ public:
   /// A rebuild happened: displacements count from here (w.x_ref).
   void rebuilt() { max_displacement_ = 0.0; }
 
-  /// The step's start (x^n, u^n, p^n kept for the move and a restore) and the move to the midpoint;
-  /// ALE first takes this step's shift from the distribution at x^n.
+  /// ALE: this step's shift du dt from the distribution at x^n, before the rebuild check (which
+  /// then bounds the move by the shift's measured size); the halo must hold x^n
+  /// (holdsCurrentPositions()). Again after a rebuild (its migration reorders the particles).
+  void aleShift() {
+    shiftDisplacement(mode_.walled());
+    double m = maxSquaredNorm(ExecSpace(), disc_.numFluid(), cpoints(w_.shift));
+    MPI_Allreduce(MPI_IN_PLACE, &m, 1, MPI_DOUBLE, MPI_MAX, comm_);
+    ale_shift_ = std::sqrt(m);
+  }
+  /// The halo's pairs still include every pair within the support at the current positions.
+  bool holdsCurrentPositions(double skin) const { return 2.0 * max_displacement_ < skin; }
+
+  /// The step's start (x^n, u^n, p^n kept for the move and a restore) and the move to the midpoint
+  /// (ALE: with half of the shift aleShift() took).
   void toMidpoint() {
-    if (mode_.ale()) shiftDisplacement(mode_.walled());
     const int moving = mode_.moving() ? disc_.numFluid() : 0;  // walls stay where they are
     beginStep(ExecSpace(), P_.n_owned, moving, 0.5 * s_.dt, P_.x, cpoints(P_.u), ConstScalarView<MemSpace>(P_.p), w_.x_old, w_.un, w_.p_old);
     if (mode_.ale()) applyShift(ExecSpace(), moving, cpoints(w_.shift), P_.x, 0.5);  // half of du dt by the midpoint
@@ -64,9 +76,9 @@ public:
 private:
   static ConstPointView<Dim, MemSpace> cpoints(const PointView<Dim, MemSpace>& v) { return v; }
 
-  /// How far ALE's shift may move a particle in a step (kernels/ParticleShift.hpp caps it at 0.1 of
-  /// the mean neighbour distance, below the support radius).
-  double shiftBound() const { return mode_.ale() ? 0.1 * disc_.kernel().radius() : 0.0; }
+  /// How far ALE's shift moves a particle this step: measured by aleShift() (before the first,
+  /// the cap of kernels/ParticleShift.hpp, 0.1 of the mean neighbour distance, below the support radius).
+  double shiftBound() const { return mode_.ale() ? ale_shift_ : 0.0; }
 
   /// w.shift for the fluid rows from the pairs where the particles are now; along_walls: the
   /// walls push and the fluid near them moves only along them (the walls stay).
@@ -105,6 +117,7 @@ private:
   Discretization<Dim, Kernel>& disc_;
   StepWork<Dim>& w_;
   double max_displacement_ = 0.0;
+  double ale_shift_ = 0.1 * disc_.kernel().radius();  ///< the last aleShift()'s largest shift
   const PhysicsList<Dim, Kernel>* pieces_ = nullptr;
 
 public:

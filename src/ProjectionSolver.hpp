@@ -69,12 +69,14 @@ public:
   void step() {
     step_completed_ = false;
     // 1. neighbours: a new halo, list and matrix pattern when the skin is used up; else the
-    //    ghosts follow their owners
-    if (rebuildDue()) rebuild();
+    //    ghosts follow their owners. ALE first takes its shift at x^n (a halo that holds x^n), so
+    //    that the check knows how far this step moves the particles (a rebuild takes it again)
+    if (mode_.ale()) rebuildThenShift(force_rebuild_ || !motion_.holdsCurrentPositions(skin_));
+    if (!failed() && rebuildDue()) rebuildThenShift(true);
     if (failed()) return;
     {
       auto t = timer_.time("advection");
-      motion_.toMidpoint();  // ALE: with the shifting velocity du at x^n, for the move and the velocity rows
+      motion_.toMidpoint();  // ALE: with half its shift du dt, for the move and the velocity rows
       step_started_ = true;
     }
     {
@@ -201,6 +203,13 @@ private:
   double constraintHalfDt() const { return mode_.moving() ? 0.5 * s_.dt : 0.0; }
   /// Fixed particles rebuild only when asked (a checkpoint); moving ones when the skin is used up.
   bool rebuildDue() const { return force_rebuild_ || motion_.rebuildDue(skin_, max_speed_); }
+  /// A rebuild if asked, then (ALE) the step's shift at x^n.
+  void rebuildThenShift(bool rebuild_first) {
+    if (rebuild_first) rebuild();
+    if (failed() || !mode_.ale()) return;
+    auto t = timer_.time("advection");
+    motion_.aleShift();
+  }
 
   void rebuild() {
     ++counts_.rebuilds;
