@@ -9,8 +9,10 @@ the Richardson extrapolation of the two or three finest (with the observed order
 uncertainty the difference from the finest); the correlations at the finest run's porosity; and a
 prediction of the published resolutions' (40 and 20 um) particles, memory and core-hours from the
 measured per-particle figures. Writes bead_pack_study.csv and bead_pack_study.png (pressure drop
-against d/dx with the published values and Eisfeld-Schnitzlein as lines) into --out. The bead
-file stays in ../shared (GPL): --beads names it.
+against d/dx with the published values and Eisfeld-Schnitzlein as lines) into --out, and
+bead_pack_section.png: the axial velocity over the superficial one on the cross-section through
+the slab's middle (one layer of particles), from the finest run's last step. The bead file stays
+in ../shared (GPL): --beads names it.
 
   perf/bead_pack_study.py [--resolutions 3,4,5] [--dt 0.02] [--steps 100] [--slab -6.4e-3,-5.4e-3]
                           [--reservoir 0.5e-3] [--beads ../shared/data/beadpack/bead-centroids-3d.dat]
@@ -36,11 +38,49 @@ deck = os.path.join(root, "drivers/scenes/bead_pack_3d.yaml")
 env = dict(os.environ, OMP_PROC_BIND="false", OMP_WAIT_POLICY="passive", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 slab = [] if args.slab == "full" else ["column.from=" + args.slab.split(",")[0], "column.to=" + args.slab.split(",")[1]]
 
+
+
+def plot_section(out, d_over_dx):
+    """The axial velocity u_y / U on the particles within half a spacing of the slab's middle plane."""
+    try:
+        import glob, h5py, numpy as np, matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("h5py or matplotlib missing: no section PNG", file=sys.stderr)
+        return
+    last = max(glob.glob(os.path.join(out, "particles_*.h5")), key=lambda f: int(f.rsplit("_", 1)[1].split(".")[0]))
+    parts = [h5py.File(last)]
+    x = np.concatenate([f["positions"][:] for f in parts]); u = np.concatenate([f["velocity"][:] for f in parts])
+    kind = np.concatenate([f["kind"][:] for f in parts])
+    y0 = 0.5 * (x[kind == 0, 1].min() + x[kind == 0, 1].max())  # the scene's frame: the column's middle
+    dx = 5e-4 / d_over_dx
+    y0 = x[np.argmin(np.abs(x[:, 1] - y0)), 1]  # the particle layer nearest the middle
+    m = np.abs(x[:, 1] - y0) <= 0.25 * dx
+    fluid, solid = m & (kind == 0), m & (kind == 1)
+    U = np.mean(u[fluid, 1]) * fluid.sum() / max(1, m.sum())  # superficial: the fluid's mean times the section's fluid share
+    fig, ax = plt.subplots(figsize=(6, 5.4))
+    size = (3.4 * 0.5 / d_over_dx * 72 / 10.5 * 4.3) ** 2 / 4  # a square about one spacing wide (axes ~4.3 in over ~10.5 mm)
+    ax.scatter(x[solid, 0] * 1e3, x[solid, 2] * 1e3, s=size, c="0.8", marker="s", linewidths=0)
+    sc = ax.scatter(x[fluid, 0] * 1e3, x[fluid, 2] * 1e3, s=size, c=u[fluid, 1] / U, cmap="viridis", marker="s", linewidths=0)
+    fig.colorbar(sc, ax=ax, label="u_y / U (U: superficial velocity of the section)")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("z (mm)")
+    ax.set_title(f"axial velocity at y = {y0 * 1e3:.2f} mm, d/dx = {d_over_dx} (grey: beads and wall)", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "bead_pack_section.png"), dpi=130)
+    print(f"section at y = {y0 * 1e3:.2f} mm: {fluid.sum()} fluid / {solid.sum()} solid particles, max u_y/U {np.max(u[fluid, 1]) / U:.1f}")
+
+
 rows = []
+finest = max(int(x) for x in args.resolutions.split(","))
+os.makedirs(args.out, exist_ok=True)
 for r in [int(x) for x in args.resolutions.split(",")]:
     sets = [f"resolution={r}", f"time.dt={args.dt}", f"time.end={args.dt * args.steps}", "progress.every=0", f"beads.file={args.beads}",
             f"column.reservoir={args.reservoir}"] + slab + args.set
-    code, rep, stderr = run_deck(args.isph, deck, sets, env, args.np)
+    section = (lambda out, r=r: plot_section(out, r)) if r == finest else None
+    code, rep, stderr = run_deck(args.isph, deck, sets + ([f"output.every={args.steps}"] if section else []), env, args.np, section)
     if code != 0 or not rep:
         print(f"d/dx {r}: failed (exit {code}) {stderr.strip()[-300:]}", file=sys.stderr)
         continue
