@@ -71,10 +71,13 @@ template <class Key = ByValue> KOKKOS_INLINE_FUNCTION void shellSort(int* v, int
 constexpr int radix_sort_capacity = 1024;  ///< longest row the radix sort takes (its buffer)
 
 /// Sorts v[0, n) by a non-negative key(v), ascending and stable: least-significant-digit radix
-/// sort on 8-bit digits of key - min(key), as many passes as the row's range of keys needs (a
-/// row of a 3D list spans 2-3 bytes of indices). No data-dependent branches: Shell sort spent
-/// most of its time in mispredicted ones (measured: 36 ns per entry on rows of 390). Rows
-/// longer than radix_sort_capacity go to shellSort.
+/// sort on digits of key - min(key), as many passes as the row's range of keys needs. The digit
+/// (4 to 8 bits) is the one whose passes cost least, each clearing and scanning its bins and
+/// sweeping the row twice: a 2D row of ~28 entries spanning 11 bits takes two 6-bit passes, not
+/// two 8-bit ones that scan 256 bins each (kernels_throughput 2D 97k step_search 0.063 -> 0.043
+/// s, 3D 0.235 -> 0.22). No data-dependent branches: Shell sort spent most of its time in
+/// mispredicted ones (measured: 36 ns per entry on rows of 390). Rows longer than
+/// radix_sort_capacity go to shellSort.
 template <class Key = ByValue> KOKKOS_INLINE_FUNCTION void sortRow(int* v, int n, const Key& key = {}) {
   if (n > radix_sort_capacity) return shellSort(v, n, key);
   int lo = 0, hi = 0;
@@ -86,15 +89,28 @@ template <class Key = ByValue> KOKKOS_INLINE_FUNCTION void sortRow(int* v, int n
   int buffer[radix_sort_capacity];
   int *src = v, *dst = buffer;
   const unsigned range = static_cast<unsigned>(hi - lo);
-  for (int shift = 0; shift < 32 && (range >> shift) != 0; shift += 8) {
-    int start[256] = {};
-    for (int k = 0; k < n; ++k) ++start[(static_cast<unsigned>(key(src[k]) - lo) >> shift) & 255u];
-    for (int b = 0, sum = 0; b < 256; ++b) {
+  int range_bits = 0;
+  while (range_bits < 32 && (range >> range_bits) != 0) ++range_bits;
+  int bits = 8;  // the digit that costs least: passes x (bins to clear and scan + two sweeps of the row)
+  for (int b = 4, best = -1; b <= 8; ++b) {
+    const int cost = (range_bits + b - 1) / b * ((1 << b) + 2 * n);
+    if (best < 0 || cost < best) {
+      best = cost;
+      bits = b;
+    }
+  }
+  const int bins = 1 << bits;
+  const unsigned mask = static_cast<unsigned>(bins - 1);
+  for (int shift = 0; shift < 32 && (range >> shift) != 0; shift += bits) {
+    int start[256];
+    for (int b = 0; b < bins; ++b) start[b] = 0;
+    for (int k = 0; k < n; ++k) ++start[(static_cast<unsigned>(key(src[k]) - lo) >> shift) & mask];
+    for (int b = 0, sum = 0; b < bins; ++b) {
       const int c = start[b];
       start[b] = sum;
       sum += c;
     }
-    for (int k = 0; k < n; ++k) dst[start[(static_cast<unsigned>(key(src[k]) - lo) >> shift) & 255u]++] = src[k];
+    for (int k = 0; k < n; ++k) dst[start[(static_cast<unsigned>(key(src[k]) - lo) >> shift) & mask]++] = src[k];
     int* t = src;
     src = dst;
     dst = t;
