@@ -20,14 +20,7 @@ KOKKOS_INLINE_FUNCTION void mirroredMoments(const Neighborhood<Dim, MemSpace>& n
   nb.forPairs(i, [&](size_t, int j, const double(&r)[Dim], double rn) {
     const double wv = w.derivativeOverR(rn) * volume(j);
     double du[Dim], dv[Dim];
-    for (int c = 0; c < Dim; ++c) {
-      du[c] = u(j, c) - u(i, c);
-      dv[c] = Second ? v(j, c) - v(i, c) : 0.0;
-    }
-    if constexpr (Second)
-      walls.see(i, j, r, du, dv);
-    else
-      walls.see(i, j, r, du);
+    seenDifferences<Second>(walls, i, j, r, u, v, du, dv);
     for (int c = 0; c < Dim; ++c)
       for (int n = 0; n < Dim; ++n) {
         s[n][c] += du[c] * wv * r[n];

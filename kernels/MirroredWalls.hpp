@@ -51,4 +51,19 @@ struct NoWalls {
   template <int Dim> KOKKOS_INLINE_FUNCTION void see(int, int, const double (&)[Dim], double (&)[Dim], double (&)[Dim]) const {}
 };
 
+/// du = u_j - u_i (and dv = v_j - v_i when Second) as row i sees them: a wall neighbour's through
+/// `walls` (MirroredWalls or NoWalls). The pair loops of both velocity gradients start with it.
+template <bool Second, int Dim, class Walls, class Field>
+KOKKOS_INLINE_FUNCTION void seenDifferences(const Walls& walls, int i, int j, const double (&r)[Dim], const Field& u, const Field& v, double (&du)[Dim],
+                                            double (&dv)[Dim]) {
+  for (int c = 0; c < Dim; ++c) {
+    du[c] = u(j, c) - u(i, c);
+    dv[c] = Second ? v(j, c) - v(i, c) : 0.0;
+  }
+  if constexpr (Second)
+    walls.see(i, j, r, du, dv);
+  else
+    walls.see(i, j, r, du);
+}
+
 }  // namespace Isph

@@ -23,14 +23,7 @@ KOKKOS_INLINE_FUNCTION void mlsVelocityGradientAt(const Neighborhood<Dim, MemSpa
     double p[Q];
     const double wij = ops.basisAt(w, r, rn, p);
     double du[Dim], dv[Dim];
-    for (int c = 0; c < Dim; ++c) {
-      du[c] = u(j, c) - u(i, c);
-      dv[c] = Second ? v(j, c) - v(i, c) : 0.0;
-    }
-    if constexpr (Second)
-      walls.see(i, j, r, du, dv);
-    else
-      walls.see(i, j, r, du);
+    seenDifferences<Second>(walls, i, j, r, u, v, du, dv);
     for (int a = 0; a < Dim; ++a) {
       const double ca = ops.weight(i, a, wij, p);
       for (int c = 0; c < Dim; ++c) g[a][c] += ca * du[c];
