@@ -23,6 +23,7 @@
 #include "Partitioner.hpp"
 #include "PhaseTimer.hpp"
 #include "ProjectionSettings.hpp"
+#include "Redistribution.hpp"
 #include "StepChecks.hpp"
 #include "WeightedMean.hpp"
 #include "StepMode.hpp"
@@ -210,20 +211,10 @@ private:
     auto t = timer_.time("advection");
     motion_.aleShift();
   }
-
   void rebuild() {
     ++counts_.rebuilds;
     wrapIntoBox(ExecSpace(), P_.n_owned, box_, P_.x);
-    if (ranks_ > 1 && steps_ > 0) {
-      if (loadImbalance(comm_, P_.n_owned) > s_.imbalance_threshold) {
-        auto t = timer_.time("repartition");
-        ++counts_.repartitions;
-        migrate(comm_, P_, Kokkos::View<const int*, MemSpace>(partitioner_.partition(P_)));
-      } else {
-        auto t = timer_.time("migrate");  // particles that crossed into another rank's box
-        migrate(comm_, P_, Kokkos::View<const int*, MemSpace>(partitioner_.assign(P_)));
-      }
-    }
+    if (ranks_ > 1 && steps_ > 0) redistribute(comm_, P_, partitioner_, s_.imbalance_threshold, timer_, counts_);
     auto t = timer_.time("neighbors");
     if (force_rebuild_) max_speed_ = maxSpeed(comm_, P_.n_owned, P_.u);  // equals what the last step computed, if any
     force_rebuild_ = false;
