@@ -87,11 +87,12 @@ private:
     disc_.select(P_);
     const double amplitude = s_.shifting * s_.speed * s_.dt;
     if (!along_walls) {
-      shiftParticles(ExecSpace(), disc_.neighborhood(), amplitude, w_.shift);
+      shiftParticles(ExecSpace(), disc_.neighborhood(), disc_.kernel().radius(), amplitude, w_.shift);
     } else {
       Neighborhood<Dim, MemSpace> fluid = disc_.neighborhood();
       fluid.n_rows = disc_.numFluid();
-      shiftParticlesAlongWalls(ExecSpace(), fluid, amplitude, Kokkos::View<const int*, MemSpace>(P_.kind), cpoints(P_.normal), w_.shift);
+      shiftParticlesAlongWalls(ExecSpace(), fluid, disc_.kernel().radius(), amplitude, Kokkos::View<const int*, MemSpace>(P_.kind), cpoints(P_.normal),
+                               w_.shift);
     }
     if (pieces_)
       for (auto* piece : *pieces_) piece->constrainShift(disc_, P_, w_.shift);

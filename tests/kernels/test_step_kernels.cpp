@@ -3,6 +3,7 @@
 // VelocityCorrection, Advection, ShiftCorrection, FieldChecks, WeightedMean, PeriodicWrap,
 // FieldCopy, ReferenceError, KernelProbe) against what they must compute, on every backend, and
 // every kernel they launch labelled Isph:: (Kokkos Tools callbacks).
+#include "Discretization.hpp"
 #include "Spaces.hpp"
 #include <kernels/Advection.hpp>
 #include <kernels/FieldChecks.hpp>
@@ -11,6 +12,7 @@
 #include <kernels/HelmholtzRhs.hpp>
 #include <kernels/KernelProbe.hpp>
 #include <kernels/ManufacturedField.hpp>
+#include <kernels/ParticleShift.hpp>
 #include <kernels/PeriodicWrap.hpp>
 #include <kernels/PoissonRhs.hpp>
 #include <kernels/ReferenceError.hpp>
@@ -209,6 +211,25 @@ TYPED_TEST(StepKernels, CorrectionAdvectionAndShiftAreTheirFormulas) {
     EXPECT_NEAR(u2(i, 0), 1.0 + 0.1 * ((1.0 + i) - 1.0), 1e-14);  // d_x u_x + d_y u_x = gu(0, 0) + gu(1, 0)
     EXPECT_NEAR(x2(i, 1), x_old(i, 1) + 1.0 + 0.1, 1e-14);
   }
+}
+
+// A perfect lattice needs no shift, and one point moved by 1e-13 spacings barely any. With
+// h = 1.5 dx the support radius is 3 dx, a lattice distance: that point's pairs 3 dx away along x
+// fall one inside the support and its mirror image outside, and a sum without a weight that
+// vanishes there counted the one (a shift of 0.44 of the amplitude, from roundoff).
+TYPED_TEST(StepKernels, ShiftOfAPerfectLatticeIsZero) {
+  using Mem = typename TypeParam::memory_space;
+  IsphTest::Discretization<TypeParam, 2> d(32, 0.0, 1.5);
+  const double dx = 1.0 / 32, amplitude = 0.05 * dx;
+  const int k = d.n / 2 + 16;  // a point in the middle of the box (no images)
+  const auto x = d.points.x;
+  Kokkos::parallel_for(
+      "Isph::Test::nudge", Kokkos::RangePolicy<TypeParam>(0, 1), KOKKOS_LAMBDA(int) { x(k, 0) += 1e-13 * dx; });
+  const auto list = buildNeighborList(TypeParam(), ConstPointView<2, Mem>(x), d.n, d.total, d.w.radius());
+  const Neighborhood<2, Mem> nb(x, list);
+  PointView<2, Mem> shift("Isph::Test::shift", d.n);
+  shiftParticles(TypeParam(), nb, d.w.radius(), amplitude, shift);
+  EXPECT_LE(std::sqrt(maxSquaredNorm(TypeParam(), d.n, ConstPointView<2, Mem>(shift))), 1e-9 * amplitude);
 }
 
 TYPED_TEST(StepKernels, ChecksFindWhatIsWrong) {

@@ -327,8 +327,8 @@ TYPED_TEST(WallTest, ShiftingAlongWallsHasNoNormalComponentAndIsUnchangedAwayFro
   const auto list = buildNeighborList(space, ConstPointView<2, Mem>(x), c.n_fluid, c.total, c.w.radius());
   const Neighborhood<2, Mem> nb(x, list);
   PointView<2, Mem> plain("Isph::Test::plain", c.n_fluid), along("Isph::Test::along", c.n_fluid);
-  shiftParticles(space, nb, 0.01, plain);
-  shiftParticlesAlongWalls(space, nb, 0.01, Kokkos::View<const int*, Mem>(kind), ConstPointView<2, Mem>(c.normal), along);
+  shiftParticles(space, nb, c.w.radius(), 0.01, plain);
+  shiftParticlesAlongWalls(space, nb, c.w.radius(), 0.01, Kokkos::View<const int*, Mem>(kind), ConstPointView<2, Mem>(c.normal), along);
   const auto hp = IsphTest::toHost(plain);
   const auto ha = IsphTest::toHost(along);
   const auto hx = IsphTest::toHost(x);
