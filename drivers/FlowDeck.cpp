@@ -283,7 +283,8 @@ FlowSettings readFlowSettings(const Teuchos::ParameterList& d) {
   require(s.theta == 0.0 || (s.theta >= 0.5 && s.theta <= 1.0),
           "time.theta must be 0 (explicit viscous term) or in [0.5, 1] (1/2: Crank-Nicolson, 1: backward Euler)");
   require(s.shifting >= 0.0 && s.shifting <= 0.5, "shifting.coefficient must be in [0, 0.5]");
-  require(s.motion != Motion::Ale || s.shifting > 0.0, "particles.move: ale needs shifting.coefficient > 0 (the shifting velocity is what ALE adds)");
+  require(s.motion != Motion::Ale || s.shifting > 0.0,
+          "particles.move: ale needs shifting.coefficient > 0 (the shifting velocity is what ALE adds; without shifting use particles.move: lagrangian)");
   require(s.imbalance >= 1.0, "partition.imbalance must be >= 1");
   require(s.progress_every >= 0 && s.output_every >= 0, "progress.every and output.every must be >= 0");
   readSolverKeys(d, s);

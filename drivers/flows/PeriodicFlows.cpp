@@ -38,6 +38,13 @@ void periodicKeys(Teuchos::ParameterList& p, double viscosity, double time_end, 
   p.sublist("flow").set("amplitude", 1.0, amplitude_doc);
 }
 
+/// The validation flows' particles are shifted by default: Lagrangian particles without shifting
+/// cluster along the stagnation lines and stop Taylor-Green at Re 100 within 21-73 steps (README
+/// "Default particle motion"). bench_3d keeps its definition (Lagrangian, no shifting).
+void shiftingByDefault(Teuchos::ParameterList& p) {
+  p.sublist("shifting").set("coefficient", 0.05, "Xu et al. particle shifting coefficient C (0: off, which Lagrangian particles survive only at low Re)");
+}
+
 FlowCase<3> abcCase(FlowSettings& s, const Teuchos::ParameterList& deck) {
   const double a = amplitude(deck);
   return periodicCase<3>(s, deck, AbcFlow{a, a, a, s.viscosity, s.density, wavenumber(deck)},
@@ -48,7 +55,10 @@ FlowCase<3> abcCase(FlowSettings& s, const Teuchos::ParameterList& deck) {
 
 std::unique_ptr<Scene> makeTaylorGreenScene() {
   FlowSceneSpec<2> spec{"taylor_green_2d", "2D Taylor-Green vortex in the periodic box [0, 2 pi]^2, against its exact solution", Boundaries::Periodic};
-  spec.keys = [](Teuchos::ParameterList& p) { periodicKeys(p, 1.0, 0.5, 64, "velocity amplitude U"); };
+  spec.keys = [](Teuchos::ParameterList& p) {
+    periodicKeys(p, 1.0, 0.5, 64, "velocity amplitude U");
+    shiftingByDefault(p);
+  };
   spec.build = [](FlowSettings& s, const Teuchos::ParameterList& deck, MPI_Comm) {
     return periodicCase<2>(s, deck, TaylorGreen{amplitude(deck), s.viscosity, s.density, wavenumber(deck)},
                            "exact Taylor-Green vortex at the particles' positions (pressure: zero mean)");
@@ -59,7 +69,10 @@ std::unique_ptr<Scene> makeTaylorGreenScene() {
 std::unique_ptr<Scene> makeAbcScene() {
   FlowSceneSpec<3> spec{"abc_3d", "3D decaying ABC (Beltrami) flow, A = B = C = flow.amplitude, in [0, 2 pi]^3, against its exact solution",
                         Boundaries::Periodic};
-  spec.keys = [](Teuchos::ParameterList& p) { periodicKeys(p, 0.1, 1.0, 24, "A = B = C"); };
+  spec.keys = [](Teuchos::ParameterList& p) {
+    periodicKeys(p, 0.1, 1.0, 24, "A = B = C");
+    shiftingByDefault(p);
+  };
   spec.build = [](FlowSettings& s, const Teuchos::ParameterList& deck, MPI_Comm) { return abcCase(s, deck); };
   return makeFlowScene(std::move(spec));
 }

@@ -14,3 +14,7 @@ isph:
     theta: 0.5
   neighbors:
     skin: 0.5
+  particles:
+    move: lagrangian     # with the flow (ale: plus the shifting velocity; fixed: on the lattice)
+  shifting:
+    coefficient: 0.05    # Xu et al.'s C (0: off; Lagrangian particles without shifting stop at Re 100)

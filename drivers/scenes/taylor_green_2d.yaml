@@ -15,3 +15,7 @@ isph:
     theta: 0.5           # Crank-Nicolson
   neighbors:
     skin: 0.5            # spacings
+  particles:
+    move: lagrangian     # with the flow (ale: plus the shifting velocity; fixed: on the lattice)
+  shifting:
+    coefficient: 0.05    # Xu et al.'s C (0: off; Lagrangian particles without shifting stop at Re 100)

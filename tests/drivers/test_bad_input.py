@@ -74,7 +74,7 @@ cases = [
     ([tg, "--set", "shifting.coefficient=2"], "shifting.coefficient must be in [0, 0.5]"),
     ([tg, "--set", "partition.imbalance=0.5"], "partition.imbalance must be >= 1"),
     ([tg, "--set", "particles.move=sideways"], "particles.move must be lagrangian, ale, fixed, true or false"),
-    ([tg, "--set", "particles.move=ale"], "particles.move: ale needs shifting.coefficient > 0"),
+    ([tg, "--set", "particles.move=ale", "--set", "shifting.coefficient=0"], "particles.move: ale needs shifting.coefficient > 0"),
     ([tg, "--set", "particles.move=ale", "--set", "shifting.coefficient=0.05", "--set", "time.theta=0"], "particles.move = ale puts the relative advection"),
     ([deck(TG + "  particles:\n    move: 3\n")], "'particles.move' expects a string"),
     ([tg, "--set", "discretization.operators=gmls"], "discretization.operators must be sph_corrected or mls"),

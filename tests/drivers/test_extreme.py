@@ -30,15 +30,16 @@ if rep:
 rep = case("CFL 1.5", ["time.cfl=1.5"])
 if rep:
     check(rep["cfl"] >= 1.0 and rep["error"]["velocity_rms_relative"] < 0.15, f"CFL {rep['cfl']:.2f}: relative error {rep['error']['velocity_rms_relative']:.3e} < 0.15")
-# 3. disordered start, 0.5 spacings, with and without shifting
-rep = case("perturbation 0.5", ["perturbation=0.5"])
+# 3. disordered start, 0.5 spacings, without shifting and with the deck's (0.05)
+unshifted = ["shifting.coefficient=0"]
+rep = case("perturbation 0.5", ["perturbation=0.5"] + unshifted)
 rep_s = case("perturbation 0.5 with shifting", ["perturbation=0.5", "shifting.coefficient=0.05"])
 if rep and rep_s:
     e, es = rep["error"]["velocity_rms_relative"], rep_s["error"]["velocity_rms_relative"]
     check(e < 0.03 and es < 0.03, f"disordered start: relative error {e:.3e} without, {es:.3e} with shifting (< 0.03)")
 # 4. Re = 1000 to t = 10: without shifting the particles cluster and the run stops with a
-#    diagnosis; with shifting it stays bounded and accurate
-code, rep, err = run(isph, deck, base + ["fluid.viscosity=0.001", "time.end=10"])
+#    diagnosis; with shifting (the deck's) it stays bounded and accurate
+code, rep, err = run(isph, deck, base + ["fluid.viscosity=0.001", "time.end=10"] + unshifted)
 check(code == 0 or (code == 1 and rep is not None and rep.get("failure", "").startswith("step ")),
       f"Re 1000 without shifting: runs or stops with a diagnosis ({(rep or {}).get('failure', 'ran')})")
 rep = case("Re 1000 to t = 10 with shifting", ["fluid.viscosity=0.001", "time.end=10", "shifting.coefficient=0.05"])

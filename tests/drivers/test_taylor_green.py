@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: BSD-3-Clause
 """2D Taylor-Green (Re = 1) through the isph driver. Modes:
-  convergence  velocity error order >= 1.8 over resolutions 32, 64, 128 at fixed CFL
+  convergence  velocity error order >= 1.8 over resolutions 32, 64, 128 at fixed CFL (the deck's
+               Lagrangian particles, shifting 0.05)
   ranks        the same run at np = 1, 2, 4 gives the same error to 1e-6 relative
   stiff        Re = 0.01 at dt >= 50x the explicit viscous limit: stable, kinetic energy decays
                monotonically; halving dt (time error dominating) cuts the error >= 3x
@@ -9,7 +10,9 @@
                10x below the corrected SPH operators' error at 48, the same at np = 1 and 2
   ale          ALE particles: order >= 1.8 over 32 -> 128 with shifting 0.3; Re 100 (unit box, t = 2,
                64 per side, shifting 0.05): error at cfl 1 within 2x and at cfl 2 within 4x of
-               cfl 0.25's, below the Lagrangian particles' at cfl 1; np = 2 and 4 equal np = 1"""
+               cfl 0.25's, below the Lagrangian particles' at cfl 1; np = 2 and 4 equal np = 1; the
+               deck's default particle motion runs Re 100 to t = 2 at 25 and 50 per side (order
+               >= 1.5 between them), where Lagrangian particles without shifting stop with a diagnosis"""
 import sys
 from flowtest import check, finish, order, run, sweep, velocity_errors
 
@@ -53,13 +56,14 @@ elif mode == "stiff":
 elif mode == "mls":
     # MLS operators of order 4: spatial order >= 3.5 at a time step small enough for the time
     # error not to show (dt = 0.002 at every resolution: 0.004 already brings 32 -> 48 down to 3.4)
-    mls4 = ["discretization.operators=mls", "discretization.order=4", "time.dt=0.002", "progress.every=0"]
+    # without shifting (2D Taylor-Green is stable at every order without it): its first-order field update would set the order
+    mls4 = ["discretization.operators=mls", "discretization.order=4", "time.dt=0.002", "shifting.coefficient=0", "progress.every=0"]
     errors = velocity_errors(sweep(isph, deck, (24, 32, 48), mls4, "mls4", operators="mls4"))
     if len(errors) == 3:
         o = order(errors[24], errors[48], 24, 48)
         check(o >= 3.5, f"mls4 velocity error order {o:.2f} >= 3.5 over 24 -> 48 (pairwise {order(errors[24], errors[32], 24, 32):.2f}, "
               f"{order(errors[32], errors[48], 32, 48):.2f})")
-    code, sph, err = run(isph, deck, ["time.dt=0.002", "progress.every=0", "resolution=48"])
+    code, sph, err = run(isph, deck, ["time.dt=0.002", "shifting.coefficient=0", "progress.every=0", "resolution=48"])
     if sph and 48 in errors:
         e = sph["error"]["velocity_rms_relative"]
         check(errors[48] * 10 <= e, f"at 48 per side mls4's error {errors[48]:.3e} is at least 10x below sph_corrected's {e:.3e}")
@@ -102,6 +106,21 @@ elif mode == "ale":
     for np in (2, 4):
         if 1 in reports and np in reports:
             check(abs(reports[np] - reports[1]) <= 1e-6 * reports[1], f"ale np={np} error {reports[np]:.10e} equals np=1 {reports[1]:.10e} to 1e-6")
+    # the default particle motion (the deck's: Lagrangian, shifting 0.05) on the issue's Re 100 case, only its keys set
+    case = ["domain.length=1", "fluid.viscosity=0.01", "time.end=2", "progress.every=0"]
+    defaults = {}
+    for n in (25, 50):
+        code, rep, err = run(isph, deck, case + [f"resolution={n}"])
+        check(code == 0 and rep and rep["valid"], f"defaults, Re 100, {n} per side: runs to t = 2 {err[-300:] if code else ''}")
+        if rep:
+            defaults[n] = rep["error"]["velocity_rms_relative"]
+            print(f"  defaults, Re 100, {n} per side: velocity_rms_relative {defaults[n]:.4e}, {rep['steps']} steps")
+        code, rep, err = run(isph, deck, case + [f"resolution={n}", "shifting.coefficient=0"])
+        check(code == 1 and rep and rep.get("failure", "").startswith("step "),
+              f"Lagrangian without shifting, {n} per side, stops with a diagnosis ({(rep or {}).get('failure', 'ran to the end')})")
+    if len(defaults) == 2:
+        o = order(defaults[25], defaults[50], 25, 50)
+        check(o >= 1.5, f"defaults, Re 100: error order {o:.2f} >= 1.5 from 25 to 50 per side")
 else:
     sys.exit(f"unknown mode {mode}")
 finish(f"taylor_green {mode}")
