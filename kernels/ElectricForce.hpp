@@ -12,10 +12,11 @@ namespace Isph {
 template <class ExecSpace>
 void addElectricForce(const ExecSpace& space, int n_fluid, int dim, double scale, const PbModel& m, const Kokkos::Array<double, 3>& E,
                       const ConstScalarView<typename ExecSpace::memory_space>& psi, const MultiColumnView<typename ExecSpace::memory_space>& rhs) {
+  const int nd = dim < 3 ? dim : 3;  // E has three components (and GCC cannot see that dim <= 3)
   Kokkos::parallel_for(
       "Isph::AddElectricForce", Kokkos::RangePolicy<ExecSpace>(space, 0, n_fluid), KOKKOS_LAMBDA(int i) {
         const double q = scale * m.g(psi(i));
-        for (int d = 0; d < dim; ++d) rhs(i, d) -= q * E[d];
+        for (int d = 0; d < nd; ++d) rhs(i, d) -= q * E[d];
       });
 }
 
