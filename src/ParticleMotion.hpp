@@ -3,7 +3,7 @@
 /// \brief How the particles move in a step (docs/METHOD.md §2, step 4): to the midpoint x^n +
 /// dt/2 u^n where the step's operators are built, then x^{n+1} = x^n + dt (u^n + u^{n+1}) / 2; with
 /// Xu shifting (Lagrangian: the fields follow to first order) or ALE's shift (from x^n, half of it by
-/// the midpoint, no field update); and how far they have gone since the last rebuild, which
+/// the midpoint; the velocity rows carry u along it, the pressure follows it); and how far they have gone since the last rebuild, which
 /// decides the next one. Fixed particles do none of it. The projection solver owns one and
 /// lends it its particles, discretization and work arrays.
 #include "Discretization.hpp"
@@ -63,6 +63,7 @@ public:
   void advect() {
     if (!mode_.moving()) return;
     const int nf = disc_.numFluid();
+    if (mode_.ale()) followShiftWithPressure();
     advectTrapezoidal(ExecSpace(), nf, 0.5 * s_.dt, cpoints(w_.x_old), w_.un, cpoints(P_.u), P_.x);
     if (mode_.ale())
       applyShift(ExecSpace(), nf, cpoints(w_.shift), P_.x);  // x^n + dt (u^n + u^{n+1})/2 + du dt: the fields need no update
@@ -96,6 +97,16 @@ private:
     }
     if (pieces_)
       for (auto* piece : *pieces_) piece->constrainShift(disc_, P_, w_.shift);
+  }
+
+  /// ALE: the velocity rows carry u along the shift, the pressure follows it to first order
+  /// here (p += dr . grad p^{n+1}, the gradient at the step's geometry). The incremental
+  /// projection does not make up a pressure that lags by dr: without this, Taylor-Green at
+  /// Re 1000 (64 per side, t = 10) had 7.51e-3 (3.26e-3 with it) and 6.86e-2 at CFL 1 (1.09e-2).
+  void followShiftWithPressure() {
+    disc_.halo().update(P_.p);
+    disc_.gradient(P_, P_.p, w_.grad);
+    shiftScalar(ExecSpace(), disc_.numFluid(), cpoints(w_.shift), cpoints(w_.grad), P_.p);
   }
 
   /// Shifting: particles pushed towards a uniform distribution, fields following to first

@@ -12,8 +12,8 @@
 /// (Eulerian form): the advection term joins the velocity rows, the constraint is
 /// div u^{n+1} = 0 where they are, and the geometry is computed once. ALE particles:
 /// they move with u + du, du the shifting velocity found at the step's start (a regular
-/// distribution), and the velocity rows carry the relative advection du . grad u, so the fields
-/// need no Taylor update after the move. Explicit viscous term
+/// distribution), and the velocity rows carry the relative advection du . grad u, so the velocity
+/// needs no Taylor update after the move (the pressure gets one). Explicit viscous term
 /// (theta = 0, periodic and Lagrangian only): no Helmholtz matrix, u* from one Laplacian product.
 /// Two fluids: the velocity and pressure rows are the Laplacian's with the pair means of density
 /// and viscosity (kernels/VariableCoefficientRows.hpp), so the pressure keeps rows of its own.

@@ -46,6 +46,12 @@ rep = case("Re 1000 to t = 10 with shifting", ["fluid.viscosity=0.001", "time.en
 if rep:
     e = rep["error"]["velocity_rms_relative"]
     check(e < 0.05 and rep["energy"]["final"] <= 1.01 * rep["energy"]["initial"], f"Re 1000, t = 10: relative error {e:.3e} < 0.05, energy bounded")
+#    the same shift as ALE particles: within 1.5x of the Lagrangian particles' error (2.2x while
+#    the pressure did not follow the shift)
+ale = case("Re 1000 to t = 10, ALE", ["fluid.viscosity=0.001", "time.end=10", "shifting.coefficient=0.05", "particles.move=ale"])
+if rep and ale:
+    e, ea = rep["error"]["velocity_rms_relative"], ale["error"]["velocity_rms_relative"]
+    check(ea <= 1.5 * e, f"Re 1000, t = 10: ALE's error {ea:.3e} within 1.5x of the Lagrangian particles' {e:.3e} ({ea / e:.2f}x)")
 # 5. SI magnitudes of the bead pack (nu = 9e-7 m^2/s, dx = 4e-5 m, rho = 997 kg/m^3) at Re = 1:
 #    the same problem as the nondimensional one, so the same relative error
 L, nu = 32 * 4e-5, 9e-7
