@@ -2,10 +2,10 @@
 #pragma once
 /// \brief How the particles move in a step (docs/METHOD.md §2, step 4): to the midpoint x^n +
 /// dt/2 u^n where the step's operators are built, then x^{n+1} = x^n + dt (u^n + u^{n+1}) / 2; with
-/// Xu shifting (Lagrangian: the fields follow to first order) or ALE's shift (from x^n, half of it by
-/// the midpoint; the velocity rows carry u along it, the pressure follows it); and how far they have gone since the last rebuild, which
-/// decides the next one. Fixed particles do none of it. The projection solver owns one and
-/// lends it its particles, discretization and work arrays.
+/// Xu shifting (Lagrangian: the fields follow to first order) or ALE's shift (from x^n, half of it
+/// by the midpoint; the velocity rows carry u along it, the pressure follows it); and how far they
+/// have gone since the last rebuild, which decides the next one. Fixed particles do none of it.
+/// The projection solver owns one and lends it its particles, discretization and work arrays.
 #include "Discretization.hpp"
 #include "ProjectionSettings.hpp"
 #include "StepMode.hpp"
@@ -66,7 +66,7 @@ public:
     if (mode_.ale()) followShiftWithPressure();
     advectTrapezoidal(ExecSpace(), nf, 0.5 * s_.dt, cpoints(w_.x_old), w_.un, cpoints(P_.u), P_.x);
     if (mode_.ale())
-      applyShift(ExecSpace(), nf, cpoints(w_.shift), P_.x);  // x^n + dt (u^n + u^{n+1})/2 + du dt: the fields need no update
+      applyShift(ExecSpace(), nf, cpoints(w_.shift), P_.x);  // x^n + dt (u^n + u^{n+1})/2 + du dt (the fields followed it)
     else if (s_.shifting > 0.0)
       shift();
     double m = maxSquaredDisplacement(ExecSpace(), nf, cpoints(P_.x), cpoints(w_.x_ref));

@@ -39,7 +39,7 @@ void periodicKeys(Teuchos::ParameterList& p, double viscosity, double time_end, 
 }
 
 /// The validation flows' particles are shifted by default: Lagrangian particles without shifting
-/// cluster along the stagnation lines and stop Taylor-Green at Re 100 within 21-73 steps (README
+/// cluster along the stagnation lines and fail Taylor-Green at Re 100 at steps 21-73 (README
 /// "Default particle motion"). bench_3d keeps its definition (Lagrangian, no shifting).
 void shiftingByDefault(Teuchos::ParameterList& p) {
   p.sublist("shifting").set("coefficient", 0.05, "Xu et al. particle shifting coefficient C (0: off, which Lagrangian particles survive only at low Re)");
