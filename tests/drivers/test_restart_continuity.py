@@ -4,25 +4,27 @@
 newest particle file) and restarted into the same folder, it writes a report equal to the
 uninterrupted run's in every field but wall times and the measured peak memory (and says it was restarted), and the same
 output series (file list, XDMF times, particle fields at every step). A periodic and a walled
-scene, at 1 and 2 ranks."""
+scene, and the periodic one with ALE particles, at 1 and 2 ranks."""
 import os, re, subprocess, sys, tempfile
 import h5py, numpy as np, yaml
 from flowtest import ENV, check, finish
 
 isph, scenes = sys.argv[1], sys.argv[2]
 work = tempfile.mkdtemp()
-CASES = {
-    "taylor_green_2d": ["resolution=24", "time.end=0.32", "time.dt=0.02"],  # 16 steps
-    "poiseuille_2d": ["resolution=16", "time.end=0.25"],  # 16 steps, walls, error history
+CASES = {  # name: (scene, keys)
+    "taylor_green_2d": ("taylor_green_2d", ["resolution=24", "time.end=0.32", "time.dt=0.02"]),  # 16 steps, shifted (the deck's 0.05)
+    "poiseuille_2d": ("poiseuille_2d", ["resolution=16", "time.end=0.25"]),  # 16 steps, walls, error history
+    "taylor_green_2d ale": ("taylor_green_2d", ["resolution=24", "time.end=0.32", "time.dt=0.02", "particles.move=ale"]),  # the shift at x^n, the pressure's update
 }
 COMMON = ["checkpoint.every=4", "output.every=2"]
 # wall times and the process's measured peak memory are measurements of the process, not of the run's state
 WALL_TIMES = {"time", "fom", "build", "preconditioner_setup_s", "solve_s", "restart", "peak_bytes_max_rank", "baseline_bytes_max_rank", "bytes_per_particle_marginal"}
 
 
-def cmd(scene, out, np_, extra=()):
+def cmd(name, out, np_, extra=()):
+    scene, keys = CASES[name]
     c = ["mpirun", "--oversubscribe", "--bind-to", "none", "-np", str(np_), isph, os.path.join(scenes, scene + ".yaml"), "--output", out]
-    for s in CASES[scene] + COMMON + list(extra):
+    for s in keys + COMMON + list(extra):
         c += ["--set", s]
     return c
 
@@ -86,19 +88,20 @@ def compare(name, out, ref, restarts):
 for scene in CASES:
     for np_ in (1, 2):
         tag = f"{scene} np{np_}"
-        full = os.path.join(work, f"{scene}_{np_}_full")
+        stem = scene.replace(" ", "_")
+        full = os.path.join(work, f"{stem}_{np_}_full")
         r = subprocess.run(cmd(scene, full, np_, ["progress.every=0"]), capture_output=True, text=True, env=ENV, timeout=600)
         check(r.returncode == 0, f"{tag}: uninterrupted run {r.stderr[-200:]}")
         ref = {"report": yaml.safe_load(open(os.path.join(full, "report.yaml")))["isph"], "series": series(full), "dir": full}
         # once: killed after step 7 (checkpoint 4; output 6 written after it), restarted
-        once = os.path.join(work, f"{scene}_{np_}_once")
+        once = os.path.join(work, f"{stem}_{np_}_once")
         check(killed(cmd(scene, once, np_), "ISPH_TEST_KILL_AFTER_STEP", 7), f"{tag}: killed after step 7")
         code, err = restart(cmd(scene, once, np_), once)
         check(code == 0, f"{tag}: restart {err[-200:]}")
         compare(f"{tag}, killed once", once, ref, 1)
         if np_ == 1 or scene == "poiseuille_2d":
             # twice: killed after step 6, restarted and killed after step 11, restarted again
-            twice = os.path.join(work, f"{scene}_{np_}_twice")
+            twice = os.path.join(work, f"{stem}_{np_}_twice")
             killed(cmd(scene, twice, np_), "ISPH_TEST_KILL_AFTER_STEP", 6)
             c = cmd(scene, twice, np_) + ["--restart", os.path.join(twice, "checkpoint.h5")]
             check(killed(c, "ISPH_TEST_KILL_AFTER_STEP", 11), f"{tag}: restarted run killed after step 11")
@@ -107,7 +110,7 @@ for scene in CASES:
             compare(f"{tag}, killed twice", twice, ref, 2)
         if np_ == 1:
             # killed halfway through writing particles_6.h5: a half-written .tmp is left; the restart replaces it
-            half = os.path.join(work, f"{scene}_{np_}_half")
+            half = os.path.join(work, f"{stem}_{np_}_half")
             check(killed(cmd(scene, half, np_), "ISPH_TEST_KILL_IN_OUTPUT", 6), f"{tag}: killed inside the step-6 particle write")
             check(os.path.exists(os.path.join(half, "particles_6.h5.tmp")) and not os.path.exists(os.path.join(half, "particles_6.h5")),
                   f"{tag}: the half-written particles_6.h5.tmp is there, no particles_6.h5")
