@@ -18,6 +18,11 @@
 namespace Isph {
 
 namespace Detail {
+/// The distance from which a pair no longer counts: the support radius less 1e-10 of it.
+KOKKOS_INLINE_FUNCTION double shiftEdge(double support) {
+  return support * (1.0 - 1e-10);
+}
+
 /// Row i's shift; with Walls, only along the wall its wall neighbours (kind 1) describe.
 template <bool Walls, int Dim, class MemSpace, class Kind, class Normals>
 KOKKOS_INLINE_FUNCTION void shiftAt(const Neighborhood<Dim, MemSpace>& nb, double amplitude, double max_fraction, double edge, const Kind& kind,
@@ -58,7 +63,7 @@ template <class ExecSpace, int Dim>
 void shiftParticles(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, double support, double amplitude,
                     const PointView<Dim, typename ExecSpace::memory_space>& shift, double max_fraction = 0.1) {
   using Mem = typename ExecSpace::memory_space;
-  const double edge = support * (1.0 - 1e-10);
+  const double edge = Detail::shiftEdge(support);
   Kokkos::parallel_for(
       "Isph::ParticleShift", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
         double s[Dim];
@@ -74,7 +79,7 @@ void shiftParticlesAlongWalls(const ExecSpace& space, const Neighborhood<Dim, ty
                               const ConstPointView<Dim, typename ExecSpace::memory_space>& normal,
                               const PointView<Dim, typename ExecSpace::memory_space>& shift, double max_fraction = 0.1) {
   using Mem = typename ExecSpace::memory_space;
-  const double edge = support * (1.0 - 1e-10);
+  const double edge = Detail::shiftEdge(support);
   Kokkos::parallel_for(
       "Isph::ParticleShift::alongWalls", Kokkos::RangePolicy<ExecSpace>(space, 0, nb.n_rows), KOKKOS_LAMBDA(int i) {
         double s[Dim];

@@ -99,10 +99,11 @@ private:
       for (auto* piece : *pieces_) piece->constrainShift(disc_, P_, w_.shift);
   }
 
-  /// ALE: the velocity rows carry u along the shift, the pressure follows it to first order
-  /// here (p += dr . grad p^{n+1}, the gradient at the step's geometry). The incremental
-  /// projection does not make up a pressure that lags by dr: without this, Taylor-Green at
-  /// Re 1000 (64 per side, t = 10) had 7.51e-3 (3.26e-3 with it) and 6.86e-2 at CFL 1 (1.09e-2).
+  /// p += dr . grad p, the gradient at the current geometry: how the pressure follows a shift,
+  /// after the Lagrangian move (shift()) and for ALE, whose velocity rows carry u along it. The
+  /// incremental projection does not make up a pressure that lags by dr: without it, ALE
+  /// Taylor-Green at Re 1000 (64 per side, t = 10) had 7.51e-3 (3.26e-3 with it) and 6.86e-2 at
+  /// CFL 1 (1.09e-2).
   void followShiftWithPressure() {
     disc_.halo().update(P_.p);
     disc_.gradient(P_, P_.p, w_.grad);
@@ -114,9 +115,7 @@ private:
   void shift() {
     const int nf = disc_.numFluid();
     shiftDisplacement(false);  // at the positions after the move, not at the midpoint
-    disc_.halo().update(P_.p);
-    disc_.gradient(P_, P_.p, w_.grad);
-    shiftScalar(ExecSpace(), nf, cpoints(w_.shift), cpoints(w_.grad), P_.p);
+    followShiftWithPressure();
     disc_.velocityGradient(P_, P_.u, w_.grad_u);  // u's ghosts are current since the projection
     shiftVector(ExecSpace(), nf, cpoints(w_.shift), ConstTensorView<Dim, MemSpace>(w_.grad_u), P_.u);
     applyShift(ExecSpace(), nf, cpoints(w_.shift), P_.x);

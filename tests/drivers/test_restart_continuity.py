@@ -85,36 +85,36 @@ def compare(name, out, ref, restarts):
     check(not bad, f"{name}: particle fields equal at every written step" + ("" if not bad else f" (differ: {bad})"))
 
 
-for scene in CASES:
+for name in CASES:
     for np_ in (1, 2):
-        tag = f"{scene} np{np_}"
-        stem = scene.replace(" ", "_")
+        tag = f"{name} np{np_}"
+        stem = name.replace(" ", "_")
         full = os.path.join(work, f"{stem}_{np_}_full")
-        r = subprocess.run(cmd(scene, full, np_, ["progress.every=0"]), capture_output=True, text=True, env=ENV, timeout=600)
+        r = subprocess.run(cmd(name, full, np_, ["progress.every=0"]), capture_output=True, text=True, env=ENV, timeout=600)
         check(r.returncode == 0, f"{tag}: uninterrupted run {r.stderr[-200:]}")
         ref = {"report": yaml.safe_load(open(os.path.join(full, "report.yaml")))["isph"], "series": series(full), "dir": full}
         # once: killed after step 7 (checkpoint 4; output 6 written after it), restarted
         once = os.path.join(work, f"{stem}_{np_}_once")
-        check(killed(cmd(scene, once, np_), "ISPH_TEST_KILL_AFTER_STEP", 7), f"{tag}: killed after step 7")
-        code, err = restart(cmd(scene, once, np_), once)
+        check(killed(cmd(name, once, np_), "ISPH_TEST_KILL_AFTER_STEP", 7), f"{tag}: killed after step 7")
+        code, err = restart(cmd(name, once, np_), once)
         check(code == 0, f"{tag}: restart {err[-200:]}")
         compare(f"{tag}, killed once", once, ref, 1)
-        if np_ == 1 or scene == "poiseuille_2d":
+        if np_ == 1 or name == "poiseuille_2d":
             # twice: killed after step 6, restarted and killed after step 11, restarted again
             twice = os.path.join(work, f"{stem}_{np_}_twice")
-            killed(cmd(scene, twice, np_), "ISPH_TEST_KILL_AFTER_STEP", 6)
-            c = cmd(scene, twice, np_) + ["--restart", os.path.join(twice, "checkpoint.h5")]
+            killed(cmd(name, twice, np_), "ISPH_TEST_KILL_AFTER_STEP", 6)
+            c = cmd(name, twice, np_) + ["--restart", os.path.join(twice, "checkpoint.h5")]
             check(killed(c, "ISPH_TEST_KILL_AFTER_STEP", 11), f"{tag}: restarted run killed after step 11")
-            code, err = restart(cmd(scene, twice, np_), twice)
+            code, err = restart(cmd(name, twice, np_), twice)
             check(code == 0, f"{tag}: second restart {err[-200:]}")
             compare(f"{tag}, killed twice", twice, ref, 2)
         if np_ == 1:
             # killed halfway through writing particles_6.h5: a half-written .tmp is left; the restart replaces it
             half = os.path.join(work, f"{stem}_{np_}_half")
-            check(killed(cmd(scene, half, np_), "ISPH_TEST_KILL_IN_OUTPUT", 6), f"{tag}: killed inside the step-6 particle write")
+            check(killed(cmd(name, half, np_), "ISPH_TEST_KILL_IN_OUTPUT", 6), f"{tag}: killed inside the step-6 particle write")
             check(os.path.exists(os.path.join(half, "particles_6.h5.tmp")) and not os.path.exists(os.path.join(half, "particles_6.h5")),
                   f"{tag}: the half-written particles_6.h5.tmp is there, no particles_6.h5")
-            code, err = restart(cmd(scene, half, np_), half)
+            code, err = restart(cmd(name, half, np_), half)
             check(code == 0, f"{tag}: restart into a folder with a half-written particle file {err[-200:]}")
             compare(f"{tag}, killed inside a particle write", half, ref, 1)
 finish("restart continuity")
