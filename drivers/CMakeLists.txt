@@ -18,6 +18,8 @@ add_executable(isph
   electrokinetic/DoubleLayer.cpp
   electrokinetic/EofChannel.cpp
   multiphase/Droplet.cpp
-  multiphase/RisingBubble.cpp)
+  multiphase/RisingBubble.cpp
+  multiphase/SessileDroplet.cpp
+  multiphase/RayleighTaylor.cpp)
 target_include_directories(isph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(isph PRIVATE isph_core)

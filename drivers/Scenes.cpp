@@ -22,6 +22,8 @@ std::unique_ptr<Scene> makeMixingChannelScene();
 std::unique_ptr<Scene> makeDropletScene();
 std::unique_ptr<Scene> makeOscillatingDropletScene();
 std::unique_ptr<Scene> makeRisingBubbleScene();
+std::unique_ptr<Scene> makeSessileDropletScene();
+std::unique_ptr<Scene> makeRayleighTaylorScene();
 
 const std::map<std::string, SceneFactory>& sceneRegistry() {
   static const std::map<std::string, SceneFactory> registry{
@@ -44,6 +46,8 @@ const std::map<std::string, SceneFactory>& sceneRegistry() {
       {"droplet_2d", makeDropletScene},
       {"oscillating_droplet_2d", makeOscillatingDropletScene},
       {"rising_bubble_2d", makeRisingBubbleScene},
+      {"sessile_droplet_2d", makeSessileDropletScene},
+      {"rayleigh_taylor_2d", makeRayleighTaylorScene},
   };
   return registry;
 }

@@ -2,8 +2,10 @@
 #pragma once
 /// \brief A droplet's pressure inside and far outside: counts and sums of p over the owned
 /// particles within r_in of the centre and beyond r_out (distances to the nearest periodic
-/// image in a box of side `length`); its colour and moments; and the second fluid's volume,
-/// centroid, mean velocity and interface measure (secondFluidSums, the multiphase piece's history).
+/// image in a box of side `length`); its colour and moments; the second fluid's volume,
+/// centroid, mean velocity and interface measure (secondFluidSums, the multiphase piece's
+/// history); and a layered interface's colour and Fourier mode (layerColour, layerMode: the
+/// Rayleigh-Taylor instability).
 #include "FieldSums.hpp"
 #include "Types.hpp"
 
@@ -117,6 +119,52 @@ SecondFluidSums secondFluidSums(const ExecSpace& space, int n, const ConstPointV
         a.interface += volume(i) * Kokkos::Experimental::sqrt(g2);
       },
       Kokkos::Sum<SecondFluidSums>(m));
+  return m;
+}
+
+/// Colour 1 above y = level + amplitude cos(k x) (the upper fluid), 0 below, for the first n particles.
+template <class ExecSpace, int Dim>
+void layerColour(const ExecSpace& space, int n, double level, double amplitude, double k, const ConstPointView<Dim, typename ExecSpace::memory_space>& x,
+                 const ScalarView<typename ExecSpace::memory_space>& colour) {
+  Kokkos::parallel_for(
+      "Isph::LayerColour", Kokkos::RangePolicy<ExecSpace>(space, 0, n),
+      KOKKOS_LAMBDA(int i) { colour(i) = x(i, 1) > level + amplitude * Kokkos::Experimental::cos(k * x(i, 0)) ? 1.0 : 0.0; });
+}
+
+/// The inviscid linear mode of a flat interface at y = level moving at v0 cos(k x): u = grad phi,
+/// phi = -+ (v0 / k) e^{-k |y - level|} cos(k x) above / below (divergence free; the tangential
+/// velocity jumps across the interface), for the first n particles (the fluid).
+template <class ExecSpace, int Dim>
+void layerModeVelocity(const ExecSpace& space, int n, double level, double k, double v0, const ConstPointView<Dim, typename ExecSpace::memory_space>& x,
+                       const PointView<Dim, typename ExecSpace::memory_space>& u) {
+  Kokkos::parallel_for(
+      "Isph::LayerModeVelocity", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(int i) {
+        const double dy = x(i, 1) - level, e = v0 * Kokkos::Experimental::exp(-k * Kokkos::Experimental::fabs(dy));
+        u(i, 0) = (dy > 0.0 ? e : -e) * Kokkos::Experimental::sin(k * x(i, 0));
+        u(i, 1) = e * Kokkos::Experimental::cos(k * x(i, 0));
+      });
+}
+
+/// A layered interface y = level + eta(x) over the first n particles (the owned fluid): mode =
+/// sum V c cos(k x), so that eta's cos(k x) amplitude is -2 mode / width over whole periods of
+/// the width; the lowest y of the upper fluid (colour 1: the spike's tip) and the highest of the
+/// lower one (the bubble's tip).
+struct LayerMode {
+  double mode = 0.0, spike = 0.0, bubble = 0.0;
+};
+template <class ExecSpace, int Dim>
+LayerMode layerMode(const ExecSpace& space, int n, double k, const ConstPointView<Dim, typename ExecSpace::memory_space>& x,
+                    const ConstScalarView<typename ExecSpace::memory_space>& volume, const ConstScalarView<typename ExecSpace::memory_space>& colour) {
+  LayerMode m;
+  Kokkos::parallel_reduce(
+      "Isph::LayerMode", Kokkos::RangePolicy<ExecSpace>(space, 0, n),
+      KOKKOS_LAMBDA(int i, double& a) { a += volume(i) * colour(i) * Kokkos::Experimental::cos(k * x(i, 0)); }, m.mode);
+  Kokkos::parallel_reduce(
+      "Isph::LayerMode::spike", Kokkos::RangePolicy<ExecSpace>(space, 0, n),
+      KOKKOS_LAMBDA(int i, double& a) { a = colour(i) > 0.5 && x(i, 1) < a ? x(i, 1) : a; }, Kokkos::Min<double>(m.spike));
+  Kokkos::parallel_reduce(
+      "Isph::LayerMode::bubble", Kokkos::RangePolicy<ExecSpace>(space, 0, n),
+      KOKKOS_LAMBDA(int i, double& a) { a = colour(i) < 0.5 && x(i, 1) > a ? x(i, 1) : a; }, Kokkos::Max<double>(m.bubble));
   return m;
 }
 

@@ -59,4 +59,12 @@ template <class ExecSpace, class Ids, class Id> int localIndexOf(const ExecSpace
   return found < 0 ? -1 : found;  // the reducer starts from its identity (INT_MIN), not from `found`
 }
 
+/// How many of rows 0 ... n - 1 are fluid (kind 0): with walls, the owned fluid rows come first.
+template <class ExecSpace, class Kinds> int countFluid(const ExecSpace& space, int n, const Kinds& kind) {
+  int nf = 0;
+  Kokkos::parallel_reduce(
+      "Isph::FieldCopy::countFluid", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(int i, int& a) { a += kind(i) == 0 ? 1 : 0; }, nf);
+  return nf;
+}
+
 }  // namespace Isph

@@ -64,10 +64,7 @@ public:
     columns_ = matrixColumns(P, halo_.rank());
     n_fluid_ = P.n_owned;
     if (walls_) {
-      const auto kind = P.kind;
-      int nf = 0;
-      Kokkos::parallel_reduce(
-          "Isph::Discretization::countFluid", Kokkos::RangePolicy<ExecSpace>(0, P.n_owned), KOKKOS_LAMBDA(int i, int& a) { a += kind(i) == 0 ? 1 : 0; }, nf);
+      const int nf = countFluid(ExecSpace(), P.n_owned, P.kind);
       n_fluid_ = nf;  // fluid ids precede wall ids: the owned fluid rows are 0 ... nf - 1
       halo_.update(P.depth);
       halo_.update(P.slip);

@@ -18,6 +18,7 @@
 /// 122 with the sharp, 64 across).
 #include "MultiphaseSettings.hpp"
 #include "StepPhysics.hpp"
+#include <kernels/ContactAngle.hpp>
 #include <kernels/DropletSums.hpp>
 #include <kernels/InterfaceCurvature.hpp>
 #include <kernels/PhaseProperties.hpp>
@@ -45,6 +46,7 @@ public:
       density_ = ScalarView<MemSpace>("Isph::Multiphase::density", P.capacity());
       viscosity_ = ScalarView<MemSpace>("Isph::Multiphase::viscosity", P.capacity());
       smooth_ = ScalarView<MemSpace>("Isph::Multiphase::smoothedColour", P.capacity());
+      if (P.hasWalls()) own_ = ScalarView<MemSpace>("Isph::Multiphase::colourWithWalls", P.capacity());
       kappa_ = ScalarView<MemSpace>("Isph::Multiphase::curvature", P.capacity());
       kappa_local_ = ScalarView<MemSpace>("Isph::Multiphase::localCurvature", P.capacity());
       normal_ = PointView<Dim, MemSpace>("Isph::Multiphase::normal", P.capacity());
@@ -58,9 +60,16 @@ public:
 
   const Materials* materials() const override { return &materials_; }
 
-  /// The smoothed colour at the step's geometry, and the density and viscosity from it.
+  /// The smoothed colour at the step's geometry, and the density and viscosity from it. With
+  /// walls the colour is the fluid's alone, carried onto the walls (kernels/ContactAngle.hpp).
   void updateMaterials(const Discretization<Dim, Kernel>& disc, const Particles<Dim>& P) override {
-    smoothedColour(ExecSpace(), disc.neighborhood(), disc.kernel(), ConstScalarView<MemSpace>(P.volume), ConstScalarView<MemSpace>(P.colour), smooth_);
+    if (disc.hasWalls()) {
+      wallColour(ExecSpace(), disc.neighborhood(), disc.kernel(), Kokkos::View<const int*, MemSpace>(P.kind), ConstScalarView<MemSpace>(P.volume),
+                 ConstScalarView<MemSpace>(P.colour), smooth_, own_);
+      disc.halo().update(own_);
+    } else {
+      smoothedColour(ExecSpace(), disc.neighborhood(), disc.kernel(), ConstScalarView<MemSpace>(P.volume), ConstScalarView<MemSpace>(P.colour), smooth_);
+    }
     disc.halo().update(smooth_);
     phaseProperties(ExecSpace(), P.size(), s_.fluids, ConstScalarView<MemSpace>(smooth_), density_, viscosity_);
   }
@@ -71,11 +80,14 @@ public:
     const auto& nb = disc.neighborhood();
     disc.gradient(P, smooth_, normal_);
     unitNormals<ExecSpace, Dim>(space, disc.numFluid(), disc.kernel().h, s_.normal_threshold, normal_, unit_);
+    if (s_.contact_angle > 0.0 && disc.hasWalls())
+      imposeContactAngle<ExecSpace, Dim>(space, nb, disc.numFluid(), std::cos(s_.contact_angle), std::sin(s_.contact_angle),
+                                         Kokkos::View<const int*, MemSpace>(P.kind), ConstPointView<Dim, MemSpace>(P.normal), unit_);
     disc.halo().update(unit_);
     interfaceCurvature(space, nb, disc.kernel(), ConstScalarView<MemSpace>(P.volume), disc.G(), ConstPointView<Dim, MemSpace>(unit_), kappa_local_);
     disc.halo().update(kappa_local_);
     disc.halo().update(normal_);
-    disc.gradient(P, materials_, P.colour, weighted_);  // rho0 (1/rho) grad c of the particles' own colour, as the pressure's
+    disc.gradient(P, materials_, disc.hasWalls() ? own_ : P.colour, weighted_);  // rho0 (1/rho) grad c of the particles' own colour, as the pressure's
     surfaceTensionForce(space, nb, disc.kernel(), ConstScalarView<MemSpace>(P.volume), ConstPointView<Dim, MemSpace>(normal_),
                         ConstScalarView<MemSpace>(kappa_local_), ConstPointView<Dim, MemSpace>(weighted_), s_.sigma / s_.rho0(), kappa_, accel_);
     n_fluid_ = disc.numFluid();
@@ -127,6 +139,7 @@ public:
   void report(YamlNode& e, MPI_Comm) const override {
     e["model"] = "csf";
     e["sigma"] = s_.sigma;
+    if (s_.contact_angle > 0.0) e["contact_angle_degrees"] = s_.contact_angle * 180.0 / M_PI;
     for (int k = 0; k < 2; ++k) {
       YamlNode& f = e[k == 0 ? "fluid" : "second"];
       f["density"] = s_.fluids.density[k];
@@ -148,7 +161,7 @@ public:
 private:
   MultiphaseSettings s_;
   Materials materials_;
-  ScalarView<MemSpace> density_{"Isph::Multiphase::density", 0}, viscosity_, smooth_, kappa_, kappa_local_;
+  ScalarView<MemSpace> density_{"Isph::Multiphase::density", 0}, viscosity_, smooth_, own_, kappa_, kappa_local_;
   PointView<Dim, MemSpace> normal_, unit_, weighted_, accel_;
   double dt_ = 0.0;
   int n_fluid_ = 0;

@@ -47,6 +47,9 @@ struct MultiphaseSettings {
   /// gravity g along -y (2D) or -z (3D); the step's pressure is then p - rho1 g . x, and the
   /// fluids feel the buoyancy (1 - rho1 / rho) g (zero in the first fluid)
   double gravity = 0.0;
+  /// the contact angle at the walls through the second fluid, radians (0: none imposed; the
+  /// normals near walls are then the colour's own)
+  double contact_angle = 0.0;
   /// filled by the piece, shared with whoever holds a copy of these settings (the scene's reference)
   std::shared_ptr<SecondFluidHistory> history = std::make_shared<SecondFluidHistory>();
   double rho0() const { return fluids.density[0]; }

@@ -94,12 +94,7 @@ std::unique_ptr<Scene> makeRisingBubbleScene() {
     require(std::isfinite(R) && R > support && R < 0.5 * W - support, "bubble.radius must be between a kernel support (" + std::to_string(support) +
                                                                           ") and column.width / 2 less one (" + std::to_string(0.5 * W - support) + "), got " +
                                                                           std::to_string(R));
-    const double extent[2] = {W, 2.0 * W};
-    const bool walled[2] = {true, true};
-    auto box = std::make_unique<WalledBox<2>>(s, dx, extent, walled, W);
-    // free-slip sides own the corners; no-slip floor and lid
-    for (const Solid& wall : {plane(2, 0, 0.0, 1, {0, 0, 0}, 0.0), plane(2, 0, W, -1, {0, 0, 0}, 0.0), plane(2, 1, 0.0, 1), plane(2, 1, 2.0 * W, -1)})
-      box->add(wall);
+    auto box = walledColumn(s, W, dx);
     FlowCase<2> c;
     c.multiphase = readMultiphase(s, d, dx);
     const MultiphaseSettings& m = *c.multiphase;

@@ -9,6 +9,7 @@
 #include "NoReference.hpp"
 #include <src/WalledLattice.hpp>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 namespace Isph {
@@ -92,5 +93,16 @@ private:
   VoxelField voxels_;
   WalledCounts counts_;
 };
+
+/// The 2D column [0, W] x [0, 2W] of the two-fluid scenes: free-slip sides (they own the
+/// corners), no-slip floor and lid; the report's length scale W.
+inline std::unique_ptr<WalledBox<2>> walledColumn(const FlowSettings& s, double W, double dx) {
+  const double extent[2] = {W, 2.0 * W};
+  const bool walled[2] = {true, true};
+  auto box = std::make_unique<WalledBox<2>>(s, dx, extent, walled, W);
+  for (const Solid& wall : {plane(2, 0, 0.0, 1, {0, 0, 0}, 0.0), plane(2, 0, W, -1, {0, 0, 0}, 0.0), plane(2, 1, 0.0, 1), plane(2, 1, 2.0 * W, -1)})
+    box->add(wall);
+  return box;
+}
 
 }  // namespace Isph

@@ -74,3 +74,11 @@ set_tests_properties(driver.multiphase PROPERTIES LABELS "driver;mpi" PROCESSORS
 add_test(NAME driver.rising_bubble
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_rising_bubble.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes)
 set_tests_properties(driver.rising_bubble PROPERTIES LABELS "driver;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900)
+# two fluids at a wall: the contact angle of a sessile droplet (120 and 60 degrees), 2 ranks, bad input
+add_test(NAME driver.sessile
+         COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_sessile.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes)
+set_tests_properties(driver.sessile PROPERTIES LABELS "driver;walls;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900)
+# two fluids, the heavy one on top: the Rayleigh-Taylor growth rate against linear theory, 2 ranks, bad input
+add_test(NAME driver.rayleigh_taylor
+         COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_rayleigh_taylor.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes)
+set_tests_properties(driver.rayleigh_taylor PROPERTIES LABELS "driver;walls;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900)

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Two fluids' kernels (kernels/VariableCoefficientRows, DensityWeightedGradient, PhaseProperties,
-// SmoothedColour, InterfaceCurvature, DropletSums) against what they must compute, on every backend.
+// SmoothedColour, InterfaceCurvature, ContactAngle, DropletSums) against what they must compute, on every backend.
 #include "Discretization.hpp"
+#include <kernels/ContactAngle.hpp>
 #include <kernels/DensityWeightedGradient.hpp>
 #include <kernels/DropletSums.hpp>
 #include <kernels/InterfaceCurvature.hpp>
@@ -227,4 +228,86 @@ TYPED_TEST(Multiphase, BuoyancyIsZeroInTheFirstFluid) {
   EXPECT_NEAR(ha(1, 1), 1.0 + 9.0 * 0.98, 1e-13) << "a light fluid rises";
   EXPECT_NEAR(ha(2, 1), 1.0 - 0.5 * 0.98, 1e-13) << "a heavy one sinks";
   for (int i = 0; i < 3; ++i) EXPECT_EQ(ha(i, 0), 1.0);
+}
+
+/// A wall below y = 0.2 of the periodic lattice (kind 1, normals +y), the fluid above it.
+template <class Space>
+Kokkos::View<int*, typename Space::memory_space> wallBand(const IsphTest::Discretization<Space, 2>& d, PointView<2, typename Space::memory_space>& normal) {
+  using Mem = typename Space::memory_space;
+  Kokkos::View<int*, Mem> kind("Isph::Test::kind", d.total);
+  normal = PointView<2, Mem>("Isph::Test::normal", d.total);
+  auto hk = Kokkos::create_mirror_view(kind);
+  auto hn = Kokkos::create_mirror_view(normal);
+  const auto x = d.hostPositions();
+  for (int i = 0; i < d.total; ++i) {
+    hk(i) = x(i, 1) < 0.2 ? 1 : 0;
+    hn(i, 0) = 0.0;
+    hn(i, 1) = hk(i) == 1 ? 1.0 : 0.0;
+  }
+  Kokkos::deep_copy(kind, hk);
+  Kokkos::deep_copy(normal, hn);
+  return kind;
+}
+
+TYPED_TEST(Multiphase, WallsShowTheFluidsColour) {
+  using Mem = typename TypeParam::memory_space;
+  IsphTest::Discretization<TypeParam, 2> d(16, 0.3);
+  PointView<2, Mem> normal;
+  const auto kind = wallBand(d, normal);
+  const auto c = d.field([](const std::array<double, 2>& x) { return x[1] < 0.2 ? 0.0 : 0.75; });  // walls carry another colour
+  ScalarView<Mem> smooth("Isph::Test::smooth", d.n), own("Isph::Test::own", d.n);
+  wallColour(TypeParam(), d.nb, d.w, Kokkos::View<const int*, Mem>(kind), d.V(), ConstScalarView<Mem>(c), smooth, own);
+  const auto hs = IsphTest::toHost(smooth), ho = IsphTest::toHost(own);
+  const auto x = d.hostPositions();
+  const auto hk = IsphTest::toHost(kind);
+  const auto off = IsphTest::toHost(d.list.offset);
+  const auto idx = IsphTest::toHost(d.list.index);
+  int walls_reached = 0;
+  for (int i = 0; i < d.n; ++i) {
+    bool reached = hk(i) == 0;
+    for (size_t k = off(i); k < off(i + 1); ++k) reached = reached || hk(idx(k)) == 0;
+    if (!reached) {  // deep in the wall: no fluid in reach, its own colour
+      EXPECT_EQ(hs(i), 0.0);
+      continue;
+    }
+    walls_reached += hk(i) == 1 ? 1 : 0;
+    EXPECT_NEAR(hs(i), 0.75, 1e-14) << "c~ over the fluid only, on fluid and wall rows (y = " << x(i, 1) << ")";
+    EXPECT_NEAR(ho(i), 0.75, 1e-14) << "the force's colour: the particles' own, the walls' carried from the fluid";
+  }
+  EXPECT_GT(walls_reached, 16) << "wall rows within reach of the fluid were checked";
+}
+
+TYPED_TEST(Multiphase, ContactAngleTurnsTheNormalsNearWalls) {
+  using Mem = typename TypeParam::memory_space;
+  IsphTest::Discretization<TypeParam, 2> d(16, 0.3);
+  PointView<2, Mem> normal;
+  const auto kind = wallBand(d, normal);
+  // a vertical interface with the second fluid on its left: the unit normal (into it) is -x
+  PointView<2, Mem> unit("Isph::Test::unit", d.total);
+  auto hu = Kokkos::create_mirror_view(unit);
+  for (int i = 0; i < d.total; ++i) hu(i, 0) = -1.0, hu(i, 1) = 0.0;
+  Kokkos::deep_copy(unit, hu);
+  const double theta = M_PI / 3.0;
+  imposeContactAngle<TypeParam, 2>(TypeParam(), d.nb, d.n, std::cos(theta), std::sin(theta), Kokkos::View<const int*, Mem>(kind),
+                                   ConstPointView<2, Mem>(normal), unit);
+  Kokkos::deep_copy(hu, unit);
+  const auto x = d.hostPositions();
+  const auto hk = IsphTest::toHost(kind);
+  const auto off = IsphTest::toHost(d.list.offset);
+  const auto idx = IsphTest::toHost(d.list.index);
+  int turned = 0;
+  for (int i = 0; i < d.n; ++i) {
+    if (hk(i) == 1) continue;
+    bool wall_neighbour = false;
+    for (size_t k = off(i); k < off(i + 1); ++k) wall_neighbour = wall_neighbour || hk(idx(k)) == 1;
+    if (wall_neighbour) {  // -n^ = cos(theta) (0, 1) + sin(theta) (1, 0): out of the second fluid, 60 degrees from the wall
+      ++turned;
+      EXPECT_NEAR(hu(i, 0), -std::sin(theta), 1e-14);
+      EXPECT_NEAR(hu(i, 1), -std::cos(theta), 1e-14);
+    } else {
+      EXPECT_EQ(hu(i, 0), -1.0) << "no wall neighbour: the normal is the colour's own";
+      EXPECT_EQ(hu(i, 1), 0.0);
+    }
+  }
+  EXPECT_GT(turned, 16);
 }
