@@ -203,7 +203,7 @@ std::unique_ptr<Scene> makeSessileDropletScene() {
     MultiphaseSettings& m = *c.multiphase;
     require(m.sigma > 0.0, "multiphase.surface_tension.coefficient must be > 0: the contact angle is a balance of surface tensions");
     m.contact_angle = theta;
-    // the capillary velocity scale sigma / mu (viscous relaxation) bounds the energy
+    // the capillary velocity scale sqrt(sigma / (rho R)) bounds the energy
     c.speed = std::sqrt(m.sigma / (m.fluids.density[1] * R));
     c.reynolds = c.speed * 2.0 * R / s.viscosity;
     c.energy = EnergyKind::Driven;
