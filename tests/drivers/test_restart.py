@@ -76,7 +76,9 @@ check(same, "restart after a mid-step kill reproduces the uninterrupted run bit 
 ckw = os.path.join(work, "ckwrite")
 env = dict(ENV, ISPH_TEST_CHECKPOINT_PAUSE_S="3")
 # every write pauses 3 s after its first datasets: kill in the second one (step 6), step 3 complete
-seen, code = run_until(ckw, lambda s, out: os.path.exists(os.path.join(out, "checkpoint.h5.tmp")) and ckstep(out) == 3, env=env)
+# (the step-3 checkpoint first, then the .tmp: the other order races the step-3 write's rename,
+# whose .tmp can be seen just before it becomes checkpoint.h5; a loaded CI run caught that once)
+seen, code = run_until(ckw, lambda s, out: ckstep(out) == 3 and os.path.exists(os.path.join(out, "checkpoint.h5.tmp")), env=env)
 check(code == -signal.SIGKILL and os.path.exists(os.path.join(ckw, "checkpoint.h5.tmp")), f"killed during a checkpoint write (exit {code})")
 _, step = state(os.path.join(ckw, "checkpoint.h5"))
 check(step == 3, f"the previous checkpoint (step {step}) is intact and readable")
