@@ -10,6 +10,7 @@
 #include <kernels/SmoothedColour.hpp>
 #include <kernels/VariableCoefficientRows.hpp>
 #include <cmath>
+#include <vector>
 
 using namespace Isph;
 
@@ -249,6 +250,16 @@ Kokkos::View<int*, typename Space::memory_space> wallBand(const IsphTest::Discre
   return kind;
 }
 
+/// Per row of d: whether any of its neighbours (itself included) has this kind.
+template <class Space, class HostKinds> std::vector<bool> neighbourOfKind(const IsphTest::Discretization<Space, 2>& d, const HostKinds& hk, int kind) {
+  const auto off = IsphTest::toHost(d.list.offset);
+  const auto idx = IsphTest::toHost(d.list.index);
+  std::vector<bool> has(d.n, false);
+  for (int i = 0; i < d.n; ++i)
+    for (size_t k = off(i); k < off(i + 1); ++k) has[i] = has[i] || hk(idx(k)) == kind;
+  return has;
+}
+
 TYPED_TEST(Multiphase, WallsShowTheFluidsColour) {
   using Mem = typename TypeParam::memory_space;
   IsphTest::Discretization<TypeParam, 2> d(16, 0.3);
@@ -260,13 +271,10 @@ TYPED_TEST(Multiphase, WallsShowTheFluidsColour) {
   const auto hs = IsphTest::toHost(smooth), ho = IsphTest::toHost(own);
   const auto x = d.hostPositions();
   const auto hk = IsphTest::toHost(kind);
-  const auto off = IsphTest::toHost(d.list.offset);
-  const auto idx = IsphTest::toHost(d.list.index);
+  const auto fluid_near = neighbourOfKind(d, hk, 0);
   int walls_reached = 0;
   for (int i = 0; i < d.n; ++i) {
-    bool reached = hk(i) == 0;
-    for (size_t k = off(i); k < off(i + 1); ++k) reached = reached || hk(idx(k)) == 0;
-    if (!reached) {  // deep in the wall: no fluid in reach, its own colour
+    if (hk(i) != 0 && !fluid_near[i]) {  // deep in the wall: no fluid in reach, its own colour
       EXPECT_EQ(hs(i), 0.0);
       continue;
     }
@@ -291,16 +299,12 @@ TYPED_TEST(Multiphase, ContactAngleTurnsTheNormalsNearWalls) {
   imposeContactAngle<TypeParam, 2>(TypeParam(), d.nb, d.n, std::cos(theta), std::sin(theta), Kokkos::View<const int*, Mem>(kind),
                                    ConstPointView<2, Mem>(normal), unit);
   Kokkos::deep_copy(hu, unit);
-  const auto x = d.hostPositions();
   const auto hk = IsphTest::toHost(kind);
-  const auto off = IsphTest::toHost(d.list.offset);
-  const auto idx = IsphTest::toHost(d.list.index);
+  const auto wall_near = neighbourOfKind(d, hk, 1);
   int turned = 0;
   for (int i = 0; i < d.n; ++i) {
     if (hk(i) == 1) continue;
-    bool wall_neighbour = false;
-    for (size_t k = off(i); k < off(i + 1); ++k) wall_neighbour = wall_neighbour || hk(idx(k)) == 1;
-    if (wall_neighbour) {  // -n^ = cos(theta) (0, 1) + sin(theta) (1, 0): out of the second fluid, 60 degrees from the wall
+    if (wall_near[i]) {  // -n^ = cos(theta) (0, 1) + sin(theta) (1, 0): out of the second fluid, 60 degrees from the wall
       ++turned;
       EXPECT_NEAR(hu(i, 0), -std::sin(theta), 1e-14);
       EXPECT_NEAR(hu(i, 1), -std::cos(theta), 1e-14);
