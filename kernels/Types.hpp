@@ -36,6 +36,12 @@ KOKKOS_INLINE_FUNCTION double max(double a, double b) {
 KOKKOS_INLINE_FUNCTION double sinh(double x) {
   return Kokkos::Experimental::sinh(x);
 }
+KOKKOS_INLINE_FUNCTION double cos(double x) {
+  return Kokkos::Experimental::cos(x);
+}
+KOKKOS_INLINE_FUNCTION double sin(double x) {
+  return Kokkos::Experimental::sin(x);
+}
 KOKKOS_INLINE_FUNCTION double cosh(double x) {
   return Kokkos::Experimental::cosh(x);
 }

@@ -4,11 +4,13 @@
 /// (Particles::colour, migrated with it); the piece gives the step every particle's density and
 /// viscosity (materials(): the step then fills its pressure and velocity rows with the pair
 /// means of kernels/VariableCoefficientRows.hpp and takes (1/rho) grad p with the same means),
-/// and adds the surface tension in the predictor: the continuum surface force, its curvature
-/// from the smoothed colour's normals (kernels/SmoothedColour.hpp, InterfaceCurvature.hpp) and
-/// its direction and weight from the particles' own colour (a band half as wide: the oscillating
-/// droplet's period +16.5% with the smoothed one, -3.8% with this, 32 across), computed where
-/// the step's geometry is (the midpoint), with the corrected operators.
+/// and adds the surface tension in the predictor, computed where the step's geometry is (the
+/// midpoint) by the deck's model (src/SurfaceTension.hpp): the continuum surface force, its
+/// curvature from the smoothed colour's normals (kernels/SmoothedColour.hpp,
+/// InterfaceCurvature.hpp) and its direction and weight from the particles' own colour (a band
+/// half as wide: the oscillating droplet's period +16.5% with the smoothed one, -3.8% with this,
+/// 32 across), with the corrected operators; or the pairwise force (kernels/PairwiseForce.hpp).
+/// Either way the piece measures the interface's normals (the shift's constraint, observe()).
 ///
 /// Density and viscosity vary across the interface with the smoothed colour c~ over the
 /// kernel's width, as the force does (Brackbill et al.'s CSF), not with the particles' own
@@ -18,12 +20,14 @@
 /// 122 with the sharp, 64 across).
 #include "MultiphaseSettings.hpp"
 #include "StepPhysics.hpp"
+#include "SurfaceTension.hpp"
 #include <kernels/ContactAngle.hpp>
 #include <kernels/DropletSums.hpp>
 #include <kernels/InterfaceCurvature.hpp>
 #include <kernels/PhaseProperties.hpp>
 #include <kernels/SmoothedColour.hpp>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,7 +36,7 @@ namespace Isph {
 
 template <int Dim, class Kernel> class Multiphase : public StepPhysics<Dim, Kernel> {
 public:
-  explicit Multiphase(const MultiphaseSettings& s) : s_(s) {
+  explicit Multiphase(const MultiphaseSettings& s) : s_(s), force_(makeSurfaceForce<Dim, Kernel>(s)) {
     materials_.rho0 = s.rho0();
     materials_.nu0 = s.nu0();
   }
@@ -47,13 +51,11 @@ public:
       viscosity_ = ScalarView<MemSpace>("Isph::Multiphase::viscosity", P.capacity());
       smooth_ = ScalarView<MemSpace>("Isph::Multiphase::smoothedColour", P.capacity());
       if (P.hasWalls()) own_ = ScalarView<MemSpace>("Isph::Multiphase::colourWithWalls", P.capacity());
-      kappa_ = ScalarView<MemSpace>("Isph::Multiphase::curvature", P.capacity());
-      kappa_local_ = ScalarView<MemSpace>("Isph::Multiphase::localCurvature", P.capacity());
       normal_ = PointView<Dim, MemSpace>("Isph::Multiphase::normal", P.capacity());
       unit_ = PointView<Dim, MemSpace>("Isph::Multiphase::unitNormal", P.capacity());
-      weighted_ = PointView<Dim, MemSpace>("Isph::Multiphase::weightedColourGradient", P.capacity());
       accel_ = PointView<Dim, MemSpace>("Isph::Multiphase::acceleration", P.capacity());
     }
+    force_->rebuilt(disc, P.capacity());
     materials_.density = density_;
     materials_.viscosity = viscosity_;
   }
@@ -74,22 +76,14 @@ public:
     phaseProperties(ExecSpace(), P.size(), s_.fluids, ConstScalarView<MemSpace>(smooth_), density_, viscosity_);
   }
 
-  /// The surface tension's acceleration at the step's geometry, and the buoyancy (gravity).
+  /// The interface's normals and the surface tension's acceleration at the step's geometry (the
+  /// model's), and the buoyancy (gravity).
   std::string geometry(const Discretization<Dim, Kernel>& disc, const Particles<Dim>& P, const MatrixPattern&) override {
     const ExecSpace space;
-    const auto& nb = disc.neighborhood();
     disc.gradient(P, smooth_, normal_);
     unitNormals<ExecSpace, Dim>(space, disc.numFluid(), disc.kernel().h, s_.normal_threshold, normal_, unit_);
-    if (s_.contact_angle > 0.0 && disc.hasWalls())
-      imposeContactAngle<ExecSpace, Dim>(space, nb, disc.numFluid(), std::cos(s_.contact_angle), std::sin(s_.contact_angle),
-                                         Kokkos::View<const int*, MemSpace>(P.kind), ConstPointView<Dim, MemSpace>(P.normal), unit_);
-    disc.halo().update(unit_);
-    interfaceCurvature(space, nb, disc.kernel(), ConstScalarView<MemSpace>(P.volume), disc.G(), ConstPointView<Dim, MemSpace>(unit_), kappa_local_);
-    disc.halo().update(kappa_local_);
-    disc.halo().update(normal_);
-    disc.gradient(P, materials_, disc.hasWalls() ? own_ : P.colour, weighted_);  // rho0 (1/rho) grad c of the particles' own colour, as the pressure's
-    surfaceTensionForce(space, nb, disc.kernel(), ConstScalarView<MemSpace>(P.volume), ConstPointView<Dim, MemSpace>(normal_),
-                        ConstScalarView<MemSpace>(kappa_local_), ConstPointView<Dim, MemSpace>(weighted_), s_.sigma / s_.rho0(), kappa_, accel_);
+    InterfaceFields<Dim> in{normal_, unit_, disc.hasWalls() ? own_ : P.colour, &materials_, density_};
+    force_->accelerate(disc, P, in, accel_);
     n_fluid_ = disc.numFluid();
     if (s_.gravity != 0.0) addBuoyancy<ExecSpace, Dim>(space, n_fluid_, s_.rho0(), s_.gravity, density_, accel_);
     return "";
@@ -134,11 +128,16 @@ public:
     s_.history->add(s, Dim);
   }
 
-  std::vector<std::pair<std::string, ConstScalarView<MemSpace>>> outputFields() const override { return {{"smoothed_colour", smooth_}, {"curvature", kappa_}}; }
+  std::vector<std::pair<std::string, ConstScalarView<MemSpace>>> outputFields() const override {
+    auto f = force_->outputFields();
+    f.insert(f.begin(), {"smoothed_colour", smooth_});
+    return f;
+  }
 
   void report(YamlNode& e, MPI_Comm) const override {
-    e["model"] = "csf";
+    e["model"] = force_->name();
     e["sigma"] = s_.sigma;
+    force_->report(e);
     if (s_.contact_angle > 0.0) e["contact_angle_degrees"] = s_.contact_angle * 180.0 / M_PI;
     for (int k = 0; k < 2; ++k) {
       YamlNode& f = e[k == 0 ? "fluid" : "second"];
@@ -161,8 +160,9 @@ public:
 private:
   MultiphaseSettings s_;
   Materials materials_;
-  ScalarView<MemSpace> density_{"Isph::Multiphase::density", 0}, viscosity_, smooth_, own_, kappa_, kappa_local_;
-  PointView<Dim, MemSpace> normal_, unit_, weighted_, accel_;
+  std::unique_ptr<SurfaceForce<Dim, Kernel>> force_;
+  ScalarView<MemSpace> density_{"Isph::Multiphase::density", 0}, viscosity_, smooth_, own_;
+  PointView<Dim, MemSpace> normal_, unit_, accel_;
   double dt_ = 0.0;
   int n_fluid_ = 0;
 

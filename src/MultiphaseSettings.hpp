@@ -9,7 +9,7 @@
 
 namespace Isph {
 
-enum class SurfaceTensionModel { Csf };
+enum class SurfaceTensionModel { Csf, Pairwise };
 
 /// The second fluid (colour 1) after every step: volume, centroid, mean velocity, circularity
 /// (2D: the perimeter of the circle of equal area over the interface's length; 3D: sphericity),
@@ -42,6 +42,8 @@ struct MultiphaseSettings {
   FluidPair fluids;    ///< 0: the deck's fluid (fluid.*), 1: the second (multiphase.second.*)
   double sigma = 0.0;  ///< surface tension coefficient
   SurfaceTensionModel model = SurfaceTensionModel::Csf;
+  /// pairwise: Shepard passes over the pairs' stress before its divergence
+  int pairwise_smoothing = 3;
   double normal_threshold = 1e-4;  ///< |grad c~| h below this: no normal (and no curvature) there
   double spacing = 1.0;            ///< the particle spacing, for the capillary time-step limit
   /// gravity g along -y (2D) or -z (3D); the step's pressure is then p - rho1 g . x, and the

@@ -11,7 +11,7 @@
 namespace Isph {
 
 inline const Choices<SurfaceTensionModel>& surfaceTensionModels() {
-  static const Choices<SurfaceTensionModel> c{{"csf", SurfaceTensionModel::Csf}};
+  static const Choices<SurfaceTensionModel> c{{"csf", SurfaceTensionModel::Csf}, {"pairwise", SurfaceTensionModel::Pairwise}};
   return c;
 }
 
@@ -22,10 +22,14 @@ inline void multiphaseParameters(Teuchos::ParameterList& p, double density, doub
   m.sublist("second").set("density", density, "density of the second fluid (the droplet or bubble; > 0); the first is fluid.density");
   m.sublist("second").set("viscosity", viscosity, "kinematic viscosity of the second fluid (> 0); the first is fluid.viscosity");
   Teuchos::ParameterList& st = m.sublist("surface_tension");
-  st.set(
-      "model", std::string("csf"),
-      "csf: the continuum surface force sigma kappa (1/rho) grad c, the curvature kappa from the smoothed colour c~'s normals (the pairwise-force model is not built yet)");
+  st.set("model", std::string("csf"),
+         "csf: the continuum surface force sigma kappa (1/rho) grad c, the curvature kappa from the smoothed colour c~'s normals; pairwise: forces between "
+         "particles of different fluids, s cos(3 pi r / 2H) within the support H, s from sigma (kernels/PairwiseForce.hpp)");
   st.set("coefficient", sigma, "surface tension coefficient sigma (force/length; >= 0)");
+  st.set(
+      "smoothing", 3,
+      "pairwise (csf ignores it): passes of the kernel's Shepard mean over the pairs' stress before its divergence (0 to 6; fewer: larger spurious currents, "
+      "unstable at 0 and 1 by t = 1 at 64 across)");
   st.set("normal_threshold", 1e-4, "no interface normal (and no curvature) where |grad c~| h is below this (0 to 1)");
 }
 
@@ -49,6 +53,9 @@ inline MultiphaseSettings readMultiphase(const FlowSettings& s, const Teuchos::P
   }
   r.sigma = st.get<double>("coefficient");
   require(std::isfinite(r.sigma) && r.sigma >= 0.0, "multiphase.surface_tension.coefficient must be >= 0, got " + std::to_string(r.sigma));
+  r.pairwise_smoothing = st.get<int>("smoothing");
+  require(r.pairwise_smoothing >= 0 && r.pairwise_smoothing <= 6,
+          "multiphase.surface_tension.smoothing must be 0 to 6 (passes), got " + std::to_string(r.pairwise_smoothing));
   r.normal_threshold = st.get<double>("normal_threshold");
   require(r.normal_threshold > 0.0 && r.normal_threshold < 1.0, "multiphase.surface_tension.normal_threshold must be in (0, 1)");
   require(s.mls_order == 0, "discretization.operators: mls is not available with two fluids yet (sph_corrected)");

@@ -74,6 +74,11 @@ set_tests_properties(driver.multiphase PROPERTIES LABELS "driver;mpi" PROCESSORS
 add_test(NAME driver.rising_bubble
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_rising_bubble.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes)
 set_tests_properties(driver.rising_bubble PROPERTIES LABELS "driver;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900)
+# the pairwise surface force: the static droplet against Laplace's law, 2 ranks, walls' pull (Young), bad input
+add_test(NAME driver.pairwise
+         COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_pairwise.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes)
+set_tests_properties(driver.pairwise PROPERTIES LABELS "driver;mpi" PROCESSORS 2 ENVIRONMENT "${ISPH_TEST_ENV}" TIMEOUT 900)
+
 # two fluids at a wall: the contact angle of a sessile droplet (120 and 60 degrees), 2 ranks, bad input
 add_test(NAME driver.sessile
          COMMAND ${ISPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_sessile.py $<TARGET_FILE:isph> ${PROJECT_SOURCE_DIR}/drivers/scenes)

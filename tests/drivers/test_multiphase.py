@@ -98,7 +98,7 @@ bad = [
     (["multiphase.second.density=-1"], "multiphase.second.density must be > 0"),
     (["multiphase.second.viscosity=0"], "multiphase.second.viscosity must be > 0"),
     (["multiphase.surface_tension.coefficient=-1"], "multiphase.surface_tension.coefficient must be >= 0"),
-    (["multiphase.surface_tension.model=pairwise"], "multiphase.surface_tension.model must be csf"),
+    (["multiphase.surface_tension.model=pf"], "multiphase.surface_tension.model must be csf or pairwise"),
     (["particles.move=fixed"], "particles.move must be lagrangian"),
     (["particles.move=ale", "shifting.coefficient=0.05"], "particles.move must be lagrangian"),
     (["time.theta=0"], "multiphase: the viscous term with two viscosities is implicit"),

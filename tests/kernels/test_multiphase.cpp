@@ -2,6 +2,7 @@
 // Two fluids' kernels (kernels/VariableCoefficientRows, DensityWeightedGradient, PhaseProperties,
 // SmoothedColour, InterfaceCurvature, ContactAngle, DropletSums) against what they must compute, on every backend.
 #include "Discretization.hpp"
+#include "WallBand.hpp"
 #include <kernels/ContactAngle.hpp>
 #include <kernels/DensityWeightedGradient.hpp>
 #include <kernels/DropletSums.hpp>
@@ -231,25 +232,6 @@ TYPED_TEST(Multiphase, BuoyancyIsZeroInTheFirstFluid) {
   for (int i = 0; i < 3; ++i) EXPECT_EQ(ha(i, 0), 1.0);
 }
 
-/// A wall below y = 0.2 of the periodic lattice (kind 1, normals +y), the fluid above it.
-template <class Space>
-Kokkos::View<int*, typename Space::memory_space> wallBand(const IsphTest::Discretization<Space, 2>& d, PointView<2, typename Space::memory_space>& normal) {
-  using Mem = typename Space::memory_space;
-  Kokkos::View<int*, Mem> kind("Isph::Test::kind", d.total);
-  normal = PointView<2, Mem>("Isph::Test::normal", d.total);
-  auto hk = Kokkos::create_mirror_view(kind);
-  auto hn = Kokkos::create_mirror_view(normal);
-  const auto x = d.hostPositions();
-  for (int i = 0; i < d.total; ++i) {
-    hk(i) = x(i, 1) < 0.2 ? 1 : 0;
-    hn(i, 0) = 0.0;
-    hn(i, 1) = hk(i) == 1 ? 1.0 : 0.0;
-  }
-  Kokkos::deep_copy(kind, hk);
-  Kokkos::deep_copy(normal, hn);
-  return kind;
-}
-
 /// Per row of d: whether any of its neighbours (itself included) has this kind.
 template <class Space, class HostKinds> std::vector<bool> neighbourOfKind(const IsphTest::Discretization<Space, 2>& d, const HostKinds& hk, int kind) {
   const auto off = IsphTest::toHost(d.list.offset);
@@ -264,7 +246,7 @@ TYPED_TEST(Multiphase, WallsShowTheFluidsColour) {
   using Mem = typename TypeParam::memory_space;
   IsphTest::Discretization<TypeParam, 2> d(16, 0.3);
   PointView<2, Mem> normal;
-  const auto kind = wallBand(d, normal);
+  const auto kind = IsphTest::wallBand(d, normal);
   const auto c = d.field([](const std::array<double, 2>& x) { return x[1] < 0.2 ? 0.0 : 0.75; });  // walls carry another colour
   ScalarView<Mem> smooth("Isph::Test::smooth", d.n), own("Isph::Test::own", d.n);
   wallColour(TypeParam(), d.nb, d.w, Kokkos::View<const int*, Mem>(kind), d.V(), ConstScalarView<Mem>(c), smooth, own);
@@ -289,7 +271,7 @@ TYPED_TEST(Multiphase, ContactAngleTurnsTheNormalsNearWalls) {
   using Mem = typename TypeParam::memory_space;
   IsphTest::Discretization<TypeParam, 2> d(16, 0.3);
   PointView<2, Mem> normal;
-  const auto kind = wallBand(d, normal);
+  const auto kind = IsphTest::wallBand(d, normal);
   // a vertical interface with the second fluid on its left: the unit normal (into it) is -x
   PointView<2, Mem> unit("Isph::Test::unit", d.total);
   auto hu = Kokkos::create_mirror_view(unit);
