@@ -6,6 +6,8 @@ usage: test_pairwise.py ISPH SCENES_DIR
     the pressure jump within 3% of Laplace's sigma / R at 64 across (measured +1.8%), the spurious
     currents (capillary number) smaller at 64 than at 32 (measured 2.5e-3 -> 1.0e-3)
   - 2 ranks give the one-rank jump and capillary number (1e-8 relative), 32 across to t = 0.1
+  - stiffness, 32 across to t = 0.5: at 10x the explicit capillary limit stable with the jump within
+    5% (measured -1.4%; CSF goes unstable at 4x), at 20x unstable and reported (step, phase, cause)
   - walls (sessile_droplet_2d, Young's law through the walls' energy at the interface): a 120-degree
     wall draws a 90-degree cap to within 3 degrees of 120 by t = 1.5 (measured 117.41), the cap's
     radius within 3%; 2 ranks give the one-rank angle (32 per unit, t = 0.2). Wetting walls (60
@@ -46,6 +48,18 @@ if one and two:
     dj = abs(two["laplace"]["pressure_jump"] / one["laplace"]["pressure_jump"] - 1.0)
     dc = abs(two["capillary_number"] / one["capillary_number"] - 1.0)
     check(dj < 1e-8 and dc < 1e-8, f"2 ranks: the one-rank jump ({dj:.1e}) and capillary number ({dc:.1e}) to 1e-8")
+
+# stiffness: the smoothed stress lifts the explicit capillary limit (CSF: stable at 3x, unstable at 4x)
+limit = math.sqrt((1.0 / 32) ** 3 / (2.0 * math.pi))
+for factor, stable in ((10.0, True), (20.0, False)):
+    code, r, err = run(isph, deck, [PF, "resolution=32", f"time.dt={factor * limit!r}", "time.end=0.5"])
+    if stable:
+        e = r["error"]["laplace"]["relative_error"] if r else float("nan")
+        check(code == 0 and r["valid"] and abs(e) < 0.05, f"dt at 10x the capillary limit, 32 across: stable, the jump within 5% ({100 * e:+.2f}%)")
+    else:
+        says = "isph droplet_2d: FAILED: step "
+        check(code == 1 and r is not None and not r["valid"] and says in err and "phase" in err,
+              f"dt at 20x the capillary limit: unstable, reported (exit {code}, '{err[err.find(says):][:120] if says in err else err[-200:]}')")
 
 sessile = os.path.join(scenes, "sessile_droplet_2d.yaml")
 code, r, err = run(isph, sessile, [PF, "walls.contact_angle=120", "droplet.initial_angle=90"])
