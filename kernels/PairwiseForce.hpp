@@ -16,8 +16,8 @@
 ///
 /// The forces reach the step as the divergence of the pairs' (virial) stress, not as the sums
 /// sum_j F_ij / (rho_i V_i): the pairs push both fluids away from the interface, a normal pressure
-/// one particle wide 8x Laplace's sigma / R (a flat interface's first rows: 630 and 400 sigma/R per
-/// unit mass at 32 across), which the approximate projection cannot absorb (the static droplet's
+/// one particle wide 8x Laplace's sigma / R (a flat interface's first rows: accelerations 630 and
+/// 400 at sigma = rho = 1, 32 across), which the approximate projection cannot absorb (the static droplet's
 /// first step 0.67 in speed at 32 across; unstable at 64 by t = 0.04). As a stress, its isotropic part is
 /// -(1/rho) grad pi in the step's own operator, which the pressure balances exactly; spreadForce
 /// smooths the stress over the kernel before the divergence (the lattice's staircase otherwise
