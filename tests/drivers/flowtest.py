@@ -62,6 +62,20 @@ def order(e_coarse, e_fine, r_coarse, r_fine):
     return math.log(e_coarse / e_fine) / math.log(r_fine / r_coarse)
 
 
+def droplet_stiffness(isph, deck, sets, stable, unstable):
+    """The static droplet at two steps (label, dt): at the first it holds (valid, the jump within 5%
+    of Laplace's), at the second it goes unstable and the run says so (exit 1, step and phase)."""
+    for (label, dt), holds in ((stable, True), (unstable, False)):
+        code, r, err = run(isph, deck, list(sets) + [f"time.dt={dt!r}"])
+        if holds:
+            e = r["error"]["laplace"]["relative_error"] if r else float("nan")
+            check(code == 0 and r["valid"] and abs(e) < 0.05, f"dt at {label} the capillary limit: stable, the jump within 5% ({100 * e:+.2f}%)")
+        else:
+            says = "isph droplet_2d: FAILED: step "
+            check(code == 1 and r is not None and not r["valid"] and says in err and "phase" in err,
+                  f"dt at {label} the capillary limit: unstable, reported (exit {code}, '{err[err.find(says):][:120] if says in err else err[-200:]}')")
+
+
 def finish(name):
     print(f"{name}: {len(failures)} failed")
     sys.exit(1 if failures else 0)

@@ -23,7 +23,7 @@ oscillating_droplet_2d (mode 2, amplitude 0.05, nu = 0.01, 32 across, to t = 1):
   across, +10% at 64; README "Two fluids")
 """
 import math, os, sys, tempfile
-from flowtest import check, finish, run
+from flowtest import check, droplet_stiffness, finish, run
 
 isph, scenes = sys.argv[1], sys.argv[2]
 deck = os.path.join(scenes, "droplet_2d.yaml")
@@ -83,15 +83,7 @@ for np in (2, 4):
         check(dj < 1e-8 and dc < 1e-8, f"{np} ranks: the one-rank jump ({dj:.1e}) and capillary number ({dc:.1e}) to 1e-8")
 
 # stiffness: the explicit surface force's limit (measured 3-4x Brackbill's at 32 and 64 across)
-for factor, stable in ((4.0, True), (20.0, False)):  # capillary_dt is half the limit
-    code, r, err = run(isph, deck, ["resolution=32", f"time.dt={factor * capillary_dt(32)!r}", "time.end=0.5"])
-    if stable:
-        e = r["error"]["laplace"]["relative_error"] if r else float("nan")
-        check(code == 0 and r["valid"] and abs(e) < 0.05, f"dt at 2x the capillary limit: stable, the jump within 5% ({100 * e:+.2f}%)")
-    else:
-        says = "isph droplet_2d: FAILED: step "
-        check(code == 1 and r is not None and not r["valid"] and says in err and "phase" in err,
-              f"dt at 10x the capillary limit: unstable, reported (exit {code}, '{err[err.find(says):][:120] if says in err else err[-200:]}')")
+droplet_stiffness(isph, deck, ["resolution=32", "time.end=0.5"], ("2x", 4.0 * capillary_dt(32)), ("10x", 20.0 * capillary_dt(32)))  # capillary_dt is half the limit
 
 bad = [
     (["fluid.density=0"], "fluid.density must be > 0"),

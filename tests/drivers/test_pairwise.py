@@ -15,7 +15,7 @@ usage: test_pairwise.py ISPH SCENES_DIR
   - bad input: multiphase.surface_tension.smoothing outside 0 to 6 exits 2 naming the key
 """
 import math, os, sys
-from flowtest import check, finish, run
+from flowtest import check, droplet_stiffness, finish, run
 
 isph, scenes = sys.argv[1], sys.argv[2]
 deck = os.path.join(scenes, "droplet_2d.yaml")
@@ -51,15 +51,7 @@ if one and two:
 
 # stiffness: the smoothed stress lifts the explicit capillary limit (CSF: stable at 3x, unstable at 4x)
 limit = math.sqrt((1.0 / 32) ** 3 / (2.0 * math.pi))
-for factor, stable in ((10.0, True), (20.0, False)):
-    code, r, err = run(isph, deck, [PF, "resolution=32", f"time.dt={factor * limit!r}", "time.end=0.5"])
-    if stable:
-        e = r["error"]["laplace"]["relative_error"] if r else float("nan")
-        check(code == 0 and r["valid"] and abs(e) < 0.05, f"dt at 10x the capillary limit, 32 across: stable, the jump within 5% ({100 * e:+.2f}%)")
-    else:
-        says = "isph droplet_2d: FAILED: step "
-        check(code == 1 and r is not None and not r["valid"] and says in err and "phase" in err,
-              f"dt at 20x the capillary limit: unstable, reported (exit {code}, '{err[err.find(says):][:120] if says in err else err[-200:]}')")
+droplet_stiffness(isph, deck, [PF, "resolution=32", "time.end=0.5"], ("10x", 10.0 * limit), ("20x", 20.0 * limit))
 
 sessile = os.path.join(scenes, "sessile_droplet_2d.yaml")
 code, r, err = run(isph, sessile, [PF, "walls.contact_angle=120", "droplet.initial_angle=90"])
