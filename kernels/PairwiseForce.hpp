@@ -19,7 +19,7 @@
 /// one particle wide 8x Laplace's sigma / R (a flat interface's first rows: accelerations 630 and
 /// 400 at sigma = rho = 1, 32 across), which the approximate projection cannot absorb (the static droplet's
 /// first step 0.67 in speed at 32 across; unstable at 64 by t = 0.04). As a stress, its isotropic part is
-/// -(1/rho) grad pi in the step's own operator, which the pressure balances exactly; spreadForce
+/// -(1/rho) grad pi in the step's own operator, which the pressure balances exactly; fluidMean
 /// smooths the stress over the kernel before the divergence (the lattice's staircase otherwise
 /// drives currents that grow: with one pass the 64-across droplet's largest speed was 2.9 at
 /// t = 1, with three 0.0078).
@@ -96,11 +96,11 @@ void stressDivergence(const ExecSpace& space, const Neighborhood<Dim, typename E
 /// out_i = sum_j W_ij V_j f_j / sum_j W_ij V_j over the rows 0 ... n - 1 (kind 0 neighbours and i
 /// itself; f current on ghosts).
 template <class ExecSpace, int Dim, class Kernel>
-void spreadForce(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, int n, const Kernel& w,
-                 const Kokkos::View<const int*, typename ExecSpace::memory_space>& kind, const ConstScalarView<typename ExecSpace::memory_space>& volume,
-                 const ConstPointView<Dim, typename ExecSpace::memory_space>& f, const PointView<Dim, typename ExecSpace::memory_space>& out) {
+void fluidMean(const ExecSpace& space, const Neighborhood<Dim, typename ExecSpace::memory_space>& nb, int n, const Kernel& w,
+               const Kokkos::View<const int*, typename ExecSpace::memory_space>& kind, const ConstScalarView<typename ExecSpace::memory_space>& volume,
+               const ConstPointView<Dim, typename ExecSpace::memory_space>& f, const PointView<Dim, typename ExecSpace::memory_space>& out) {
   Kokkos::parallel_for(
-      "Isph::PairwiseForce::spread", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(int i) {
+      "Isph::PairwiseForce::fluidMean", Kokkos::RangePolicy<ExecSpace>(space, 0, n), KOKKOS_LAMBDA(int i) {
         const double w0 = w.value(0.0) * volume(i);
         double den = w0, s[Dim];
         for (int d = 0; d < Dim; ++d) s[d] = w0 * f(i, d);

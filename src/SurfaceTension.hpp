@@ -129,8 +129,8 @@ private:
   void smooth(const Discretization<Dim, Kernel>& disc, const Particles<Dim>& P, PointView<Dim, MemSpace>& f) {
     disc.halo().update(f);
     for (int k = 0; k < s_.pairwise_smoothing; ++k) {
-      spreadForce(ExecSpace(), disc.neighborhood(), disc.neighborhood().n_rows, disc.kernel(), Kokkos::View<const int*, MemSpace>(P.kind),
-                  ConstScalarView<MemSpace>(P.volume), ConstPointView<Dim, MemSpace>(f), smoothed_);
+      fluidMean(ExecSpace(), disc.neighborhood(), disc.neighborhood().n_rows, disc.kernel(), Kokkos::View<const int*, MemSpace>(P.kind),
+                ConstScalarView<MemSpace>(P.volume), ConstPointView<Dim, MemSpace>(f), smoothed_);
       std::swap(f, smoothed_);
       disc.halo().update(f);
     }
