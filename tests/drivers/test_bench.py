@@ -8,7 +8,8 @@ import sys
 from flowtest import check, finish, run
 
 isph, deck = sys.argv[1], sys.argv[2]
-quick = ["benchmark.quick=true", "benchmark.particles_per_rank=3000", "progress.every=0"]
+# 6000 per rank: 3000 timed 0.49 s on a fresh clone once, under the quick setting's 0.5 s minimum (a run too short to time)
+quick = ["benchmark.quick=true", "benchmark.particles_per_rank=6000", "progress.every=0"]
 code, rep, err = run(isph, deck, quick, np=2)
 check(code == 0 and rep is not None, f"quick benchmark exits 0 {err[-300:]}")
 if rep:
@@ -19,7 +20,7 @@ if rep:
     check(b["fom"]["particle_steps_per_s"] > 0 and abs(b["fom"]["per_rank"] * 2 - b["fom"]["particle_steps_per_s"]) < 1e-6 * b["fom"]["particle_steps_per_s"],
           f"FOM {b['fom']['particle_steps_per_s']:.4g} particle-steps/s, per rank half of it")
     check(b["problem"]["particles_global"] == b["problem"]["resolution"] ** 3, "global problem is the lattice")
-    check(abs(b["problem"]["particles_per_rank_mean"] - 3000) < 0.2 * 3000, f"about 3000 particles per rank ({b['problem']['particles_per_rank_mean']})")
+    check(abs(b["problem"]["particles_per_rank_mean"] - 6000) < 0.2 * 6000, f"about 6000 particles per rank ({b['problem']['particles_per_rank_mean']})")
     check(b["bandwidth"]["stream_triad_bytes_per_s"] > 1e8, f"STREAM triad {b['bandwidth']['stream_triad_bytes_per_s']:.3g} B/s")
     shares = sum(p["fraction_of_step"] for p in b["phases"].values())
     check(0.8 < shares <= 1.01, f"phase fractions sum to {shares:.3f} of the timed steps")
