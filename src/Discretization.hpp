@@ -17,6 +17,7 @@
 #include <kernels/ConvectionRows.hpp>
 #include <kernels/CorrectedDivergence.hpp>
 #include <kernels/CorrectedGradient.hpp>
+#include <kernels/CorrectionRows.hpp>
 #include <kernels/CorrectedLaplacian.hpp>
 #include <kernels/DensityWeightedGradient.hpp>
 #include <kernels/FieldCopy.hpp>
@@ -94,15 +95,20 @@ public:
     fluid_.n_rows = n_fluid_;
   }
   /// Volumes (fluid rows, then to ghosts) and correction tensors (MLS: the fit) for the current
-  /// positions; "" or why the operators could not be formed.
-  std::string refresh(Particles<Dim>& P) {
+  /// positions, and the Laplacian's rows into `rows` if it has entries (laplacianRows(), from
+  /// the same pass); "" or why the operators could not be formed.
+  std::string refresh(Particles<Dim>& P, const ScalarView<MemSpace>& rows = {}) {
     const ExecSpace space;
     nb_.x = P.x;  // Particles may have reallocated
     fluid_.x = P.x;
     computeVolumes(space, fluid_, w_, P.volume);
     halo_.update(P.volume);
-    if (mls_) return mls_->refresh(fluid_, w_, P);
-    computeCorrections(space, fluid_, w_, ConstScalarView<MemSpace>(P.volume), G_, L_, B_);
+    if (mls_) {
+      const std::string why = mls_->refresh(fluid_, w_, P);
+      if (why.empty() && rows.extent(0) > 0) laplacianRows(P, rows);
+      return why;
+    }
+    computeCorrectionsAndRows(space, fluid_, w_, ConstScalarView<MemSpace>(P.volume), G_, L_, B_, rows);
     return "";
   }
 

@@ -271,8 +271,7 @@ private:
   /// keep those of their first step and only restore the rows.
   void correction(bool geometry_moved) {
     if (geometry_moved) {
-      fail("correction", disc_.refresh(P_));
-      disc_.laplacianRows(P_, rows_);
+      fail("correction", disc_.refresh(P_, rows_));                                      // with the Laplacian's rows
       if (mode_.separatePoissonRows()) copyValues(ExecSpace(), rows_, w_.poisson_rows);  // the pressure's Laplacian, before advection and the mirror
       for (auto* piece : physics_) piece->updateMaterials(disc_, P_);                    // two fluids: rho and mu at the new positions
       if (materials_) disc_.variableCoefficients(*materials_, rows_, w_.poisson_rows);   // and their pair means in the rows

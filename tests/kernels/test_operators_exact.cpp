@@ -4,6 +4,7 @@
 // assembled Laplacian row applied to a field equals the operator; the one-pass corrections (G,
 // L and the rows' gradient term from one set of moments) equal the separate ones.
 #include "Discretization.hpp"
+#include <kernels/CorrectionRows.hpp>
 #include <cmath>
 
 using namespace Isph;
@@ -133,4 +134,54 @@ TYPED_TEST(ExactnessTest, OnePassCorrectionsEqualSeparateOnes) {
     checkOnePassCorrections<TypeParam, 2>(20, chi);
     checkOnePassCorrections<TypeParam, 3>(10, chi);
   }
+}
+
+namespace {
+/// The step's path (kernels/CorrectionRows.hpp: G, L, B and the rows from one row buffer on the
+/// host) against the pair-by-pair kernels; h_over_dx 2 in 3D gives ~270 pairs per row, so the
+/// rows take several of the buffer's chunks.
+template <class Space, int Dim> void checkCorrectionRows(int m, double chi, double h_over_dx) {
+  using Mem = typename Space::memory_space;
+  IsphTest::Discretization<Space, Dim> disc(m, chi, h_over_dx);
+  TensorView<Dim, Mem> G0("Isph::Test::G0", disc.n), L0("Isph::Test::L0", disc.n), G1("Isph::Test::G1", disc.n), L1("Isph::Test::L1", disc.n);
+  PointView<Dim, Mem> B0("Isph::Test::B0", disc.n), B1("Isph::Test::B1", disc.n);
+  ScalarView<Mem> rows0("Isph::Test::rows0", disc.list.numPairs()), rows1("Isph::Test::rows1", disc.list.numPairs());
+  computeCorrections(Space(), disc.nb, disc.w, disc.V(), G0, L0, B0);
+  laplacianCoefficients(Space(), disc.nb, disc.w, disc.V(), ConstTensorView<Dim, Mem>(L0), ConstPointView<Dim, Mem>(B0), rows0);
+  computeCorrectionsAndRows(Space(), disc.nb, disc.w, disc.V(), G1, L1, B1, rows1);
+  auto g0 = IsphTest::toHost(G0), l0 = IsphTest::toHost(L0), g1 = IsphTest::toHost(G1), l1 = IsphTest::toHost(L1);
+  auto b0 = IsphTest::toHost(B0), b1 = IsphTest::toHost(B1);
+  for (int i = 0; i < disc.n; ++i)
+    for (int a = 0; a < Dim; ++a) {
+      ASSERT_NEAR(b1(i, a), b0(i, a), 1e-11 * (1.0 + std::abs(b0(i, a)))) << "B, row " << i;
+      for (int b = 0; b < Dim; ++b) {
+        ASSERT_NEAR(g1(i, a, b), g0(i, a, b), 1e-12 * (1.0 + std::abs(g0(i, a, b)))) << "G, row " << i;
+        ASSERT_NEAR(l1(i, a, b), l0(i, a, b), 1e-11 * (1.0 + std::abs(l0(i, a, b)))) << "L, row " << i;
+      }
+    }
+  auto want = IsphTest::toHost(rows0), got = IsphTest::toHost(rows1);
+  auto off = IsphTest::toHost(disc.list.offset);
+  size_t longest = 0;
+  for (int i = 0; i < disc.n; ++i) {
+    double scale = 0.0, sum = 0.0;
+    longest = std::max(longest, off(i + 1) - off(i));
+    for (size_t k = off(i); k < off(i + 1); ++k) scale = std::max(scale, std::abs(want(k)));
+    for (size_t k = off(i); k < off(i + 1); ++k) {
+      ASSERT_NEAR(got(k), want(k), 1e-11 * scale) << "row " << i << " entry " << k - off(i);
+      sum += got(k);
+    }
+    ASSERT_LT(std::abs(sum), 1e-12 * scale) << "row " << i << " does not sum to zero";
+  }
+  if (h_over_dx >= 2.0) {
+    EXPECT_GT(longest, 256u) << "the rows should outgrow two of the buffer's chunks";
+  }
+}
+}  // namespace
+
+TYPED_TEST(ExactnessTest, CorrectionRowsEqualThePairByPairKernels) {
+  for (double chi : {0.0, 0.25, 0.5}) {
+    checkCorrectionRows<TypeParam, 2>(20, chi, 1.5);
+    checkCorrectionRows<TypeParam, 3>(10, chi, 1.5);
+  }
+  checkCorrectionRows<TypeParam, 3>(10, 0.25, 2.0);
 }
