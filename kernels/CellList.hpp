@@ -37,9 +37,11 @@ template <int Dim, class MemSpace> struct CellList {
   CellGrid<Dim> grid;
   Kokkos::View<int*, MemSpace> cell_offset;  ///< numCells + 1 (storage may be longer)
   Kokkos::View<int*, MemSpace> cell_points;  ///< point indices, grouped by cell, ascending within a cell
-  PointView<Dim, MemSpace> cell_x;           ///< the points' positions in that order
-  Kokkos::View<int*, MemSpace> cell_of;      ///< scratch: each point's cell
-  Kokkos::View<int*, MemSpace> cursor;       ///< scratch: per cell, the next free slot
+  /// the points' positions in that order, one array per direction: a range of candidates is
+  /// three unit-stride streams, which the distance tests vectorise over
+  Kokkos::View<double* [Dim], Kokkos::LayoutLeft, MemSpace> cell_x;
+  Kokkos::View<int*, MemSpace> cell_of;  ///< scratch: each point's cell
+  Kokkos::View<int*, MemSpace> cursor;   ///< scratch: per cell, the next free slot
 };
 
 namespace Detail {
@@ -110,7 +112,7 @@ void binPoints(const ExecSpace& space, const ConstPointView<Dim, typename ExecSp
   Detail::ensureLength(list.cell_points, "Isph::CellList::points", n);
   Detail::ensureLength(list.cell_of, "Isph::CellList::cellOf", n);
   if (list.cell_x.extent(0) < static_cast<size_t>(n))
-    list.cell_x = PointView<Dim, typename ExecSpace::memory_space>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::CellList::x"), n + n / 16);
+    list.cell_x = decltype(list.cell_x)(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::CellList::x"), n + n / 16);
   const auto offset = list.cell_offset;
   const auto cursor = list.cursor;
   const auto points = list.cell_points;

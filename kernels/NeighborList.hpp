@@ -70,6 +70,57 @@ template <class Key = ByValue> KOKKOS_INLINE_FUNCTION void shellSort(int* v, int
 
 constexpr int radix_sort_capacity = 1024;  ///< longest row the radix sort takes (its buffer)
 
+/// The cost of a least-significant-digit radix sort with `bits`-bit digits of n entries whose
+/// keys span range_bits: passes x (bins to clear and scan + two sweeps of the row).
+KOKKOS_INLINE_FUNCTION int radixDigitBits(int range_bits, int n) {
+  int bits = 8;
+  for (int b = 4, best = -1; b <= 8; ++b) {
+    const int cost = (range_bits + b - 1) / b * ((1 << b) + 2 * n);
+    if (best < 0 || cost < best) {
+      best = cost;
+      bits = b;
+    }
+  }
+  return bits;
+}
+
+/// sortRow() for a key that is a lookup (the matrix column of a neighbour): each entry's key
+/// is read once and carried with it, key above value in one 64-bit word, so the passes sweep
+/// the row instead of gathering keys (3D bench rows of ~113 entries with keys spanning 19 bits
+/// take three passes: two gathers per entry per pass before).
+template <class Key> KOKKOS_INLINE_FUNCTION void sortRowByKey(int* v, int n, const Key& key) {
+  using Word = unsigned long long;
+  Word a[radix_sort_capacity], b[radix_sort_capacity];
+  unsigned lo = 0, hi = 0;
+  for (int k = 0; k < n; ++k) {
+    const unsigned c = static_cast<unsigned>(key(v[k]));
+    lo = k == 0 || c < lo ? c : lo;
+    hi = k == 0 || c > hi ? c : hi;
+    a[k] = static_cast<Word>(c) << 32 | static_cast<unsigned>(v[k]);
+  }
+  const unsigned range = hi - lo;
+  int range_bits = 0;
+  while (range_bits < 32 && (range >> range_bits) != 0) ++range_bits;
+  const int bits = radixDigitBits(range_bits, n), bins = 1 << bits;
+  const unsigned mask = static_cast<unsigned>(bins - 1);
+  Word *src = a, *dst = b;
+  for (int shift = 0; shift < 32 && (range >> shift) != 0; shift += bits) {
+    int start[256];
+    for (int c = 0; c < bins; ++c) start[c] = 0;
+    for (int k = 0; k < n; ++k) ++start[((static_cast<unsigned>(src[k] >> 32) - lo) >> shift) & mask];
+    for (int c = 0, sum = 0; c < bins; ++c) {
+      const int t = start[c];
+      start[c] = sum;
+      sum += t;
+    }
+    for (int k = 0; k < n; ++k) dst[start[((static_cast<unsigned>(src[k] >> 32) - lo) >> shift) & mask]++] = src[k];
+    Word* t = src;
+    src = dst;
+    dst = t;
+  }
+  for (int k = 0; k < n; ++k) v[k] = static_cast<int>(static_cast<unsigned>(src[k]));
+}
+
 /// Sorts v[0, n) by a non-negative key(v), ascending and stable: least-significant-digit radix
 /// sort on digits of key - min(key), as many passes as the row's range of keys needs. The digit
 /// (4 to 8 bits) is the one whose passes cost least, each clearing and scanning its bins and
@@ -80,6 +131,7 @@ constexpr int radix_sort_capacity = 1024;  ///< longest row the radix sort takes
 /// radix_sort_capacity go to shellSort.
 template <class Key = ByValue> KOKKOS_INLINE_FUNCTION void sortRow(int* v, int n, const Key& key = {}) {
   if (n > radix_sort_capacity) return shellSort(v, n, key);
+  if constexpr (!std::is_same_v<Key, ByValue>) return sortRowByKey(v, n, key);
   int lo = 0, hi = 0;
   for (int k = 0; k < n; ++k) {
     const int c = key(v[k]);
@@ -91,14 +143,7 @@ template <class Key = ByValue> KOKKOS_INLINE_FUNCTION void sortRow(int* v, int n
   const unsigned range = static_cast<unsigned>(hi - lo);
   int range_bits = 0;
   while (range_bits < 32 && (range >> range_bits) != 0) ++range_bits;
-  int bits = 8;  // the digit that costs least: passes x (bins to clear and scan + two sweeps of the row)
-  for (int b = 4, best = -1; b <= 8; ++b) {
-    const int cost = (range_bits + b - 1) / b * ((1 << b) + 2 * n);
-    if (best < 0 || cost < best) {
-      best = cost;
-      bits = b;
-    }
-  }
+  const int bits = radixDigitBits(range_bits, n);  // the digit that costs least
   const int bins = 1 << bits;
   const unsigned mask = static_cast<unsigned>(bins - 1);
   for (int shift = 0; shift < 32 && (range >> shift) != 0; shift += bits) {
@@ -130,30 +175,66 @@ template <int Dim, class MemSpace> struct NeighborSearch {
 };
 
 namespace Detail {
-/// f(i, p, inside) for every cell-ordered point p in the stencil of point i; the callers add and
-/// write without branching on `inside` (it is true for about a quarter of the points, at
-/// random: as a branch it was mispredicted most of the time).
+/// The cell-ordered points within the cutoff of a point: count() and fill() for the search's
+/// two passes. Neither branches on the distance test (true for about a quarter of the
+/// candidates, at random: as a branch it was mispredicted most of the time).
 template <int Dim, class MemSpace> struct StencilVisit {
   ConstPointView<Dim, MemSpace> x;
   CellList<Dim, MemSpace> cells;
   double cut2;
-  template <class F> KOKKOS_INLINE_FUNCTION void operator()(int i, const F& f) const {
+  /// The points within the cutoff of point i: a plain sum over each range, which the compiler
+  /// vectorises (the positions are one unit-stride array per direction).
+  KOKKOS_INLINE_FUNCTION size_t count(int i) const {
     int c[Dim];
     double xi[Dim];
     for (int d = 0; d < Dim; ++d) {
       xi[d] = x(i, d);
       c[d] = cells.grid.cellCoord(xi[d], d);
     }
+    const double* cx[Dim];  // plain arrays: the compiler does not vectorise loads through a View
+    for (int d = 0; d < Dim; ++d) cx[d] = &cells.cell_x(0, d);
+    const double cut = cut2;
+    size_t total = 0;
+    forStencilRanges<Dim, MemSpace>(cells.grid, cells.cell_offset, c, [&](int begin, int end) {
+      double inside = 0.0;  // a double: SSE2 has no 64-bit integer compare, so an integer count does not vectorise
+      for (int p = begin; p < end; ++p) {
+        double r2 = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+          const double e = xi[d] - cx[d][p];
+          r2 += e * e;
+        }
+        inside += r2 < cut ? 1.0 : 0.0;
+      }
+      total += static_cast<size_t>(inside);
+    });
+    return total;
+  }
+  /// Writes the points within the cutoff of point i (their indices from `points`) to out(k),
+  /// k = start, start + 1, ... (at most up to last); returns the end. A store per candidate,
+  /// kept only if k moves past it.
+  template <class Out> KOKKOS_INLINE_FUNCTION size_t fill(int i, const Kokkos::View<int*, MemSpace>& points, const Out& out, size_t start, size_t last) const {
+    int c[Dim];
+    double xi[Dim];
+    for (int d = 0; d < Dim; ++d) {
+      xi[d] = x(i, d);
+      c[d] = cells.grid.cellCoord(xi[d], d);
+    }
+    const double* cx[Dim];
+    for (int d = 0; d < Dim; ++d) cx[d] = &cells.cell_x(0, d);
+    const double cut = cut2;
+    size_t k = start;
     forStencilRanges<Dim, MemSpace>(cells.grid, cells.cell_offset, c, [&](int begin, int end) {
       for (int p = begin; p < end; ++p) {
         double r2 = 0.0;
         for (int d = 0; d < Dim; ++d) {
-          const double e = xi[d] - cells.cell_x(p, d);
-          r2 += e * e;
+          const double t = xi[d] - cx[d][p];
+          r2 += t * t;
         }
-        f(p, r2 < cut2);
+        if (k < last) out(k) = points(p);
+        k += r2 < cut ? 1 : 0;
       }
     });
+    return k;
   }
 };
 }  // namespace Detail
@@ -173,24 +254,13 @@ NeighborList<typename ExecSpace::memory_space> findNeighbors(const ExecSpace& sp
     store.offset = Kokkos::View<size_t*, Mem>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::NeighborList::offset"), n_rows + 1);
   const auto offset = store.offset;
   Kokkos::parallel_for(
-      "Isph::NeighborList::count", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) {
-        size_t count = 0;
-        visit(i, [&](int, bool inside) { count += inside ? 1 : 0; });
-        offset(i) = count;
-      });
+      "Isph::NeighborList::count", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) { offset(i) = visit.count(i); });
   const size_t total = countsToOffsets(space, "Isph::NeighborList::scan", offset, n_rows);
   Detail::ensureLength(store.index, "Isph::NeighborList::index", total);
   const auto index = store.index;
   const auto cpts = store.cells.cell_points;
   Kokkos::parallel_for(
-      "Isph::NeighborList::fill", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) {
-        const size_t last = offset(i + 1);
-        size_t end = offset(i);
-        visit(i, [&](int p, bool inside) {
-          if (end < last) index(end) = cpts(p);  // kept only if end moves past it
-          end += inside ? 1 : 0;
-        });
-      });
+      "Isph::NeighborList::fill", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) { visit.fill(i, cpts, index, offset(i), offset(i + 1)); });
   Kokkos::parallel_for(  // its own kernel: the sort's buffers stay out of the search's registers
       "Isph::NeighborList::sort", Policy(space, 0, n_rows),
       KOKKOS_LAMBDA(int i) { Detail::sortRow(index.data() + offset(i), static_cast<int>(offset(i + 1) - offset(i)), key); });

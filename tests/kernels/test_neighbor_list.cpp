@@ -188,6 +188,22 @@ TYPED_TEST(NeighborListTest, RowSortAgainstStdSort) {
     std::sort(want.begin(), want.end());
     for (size_t k = offset[r]; k < offset[r + 1]; ++k) ASSERT_EQ(got(k), want[k - offset[r]]) << "row " << r << " entry " << k - offset[r];
   }
+  // by a key that is a lookup (the step's: the matrix column), stably: the packed path
+  struct Scrambled {
+    KOKKOS_INLINE_FUNCTION int operator()(int j) const { return static_cast<int>((static_cast<long long>(j) * 7919) % 1000003); }
+  };
+  for (size_t k = 0; k < values.size(); ++k) hv(k) = values[k];  // hv may be v itself (host spaces)
+  Kokkos::deep_copy(v, hv);
+  Kokkos::parallel_for(
+      "Isph::Test::sortRowsByKey", Kokkos::RangePolicy<TypeParam>(0, static_cast<int>(offset.size()) - 1),
+      KOKKOS_LAMBDA(int r) { Detail::sortRow(v.data() + off(r), static_cast<int>(off(r + 1) - off(r)), Scrambled{}); });
+  const auto keyed = IsphTest::toHost(v);
+  for (size_t r = 0; r + 1 < offset.size(); ++r) {
+    if (offset[r + 1] - offset[r] > static_cast<size_t>(cap)) continue;  // Shell sort: not stable
+    std::vector<int> want(values.begin() + offset[r], values.begin() + offset[r + 1]);
+    std::stable_sort(want.begin(), want.end(), [](int a, int b) { return Scrambled{}(a) < Scrambled{}(b); });
+    for (size_t k = offset[r]; k < offset[r + 1]; ++k) ASSERT_EQ(keyed(k), want[k - offset[r]]) << "keyed row " << r << " entry " << k - offset[r];
+  }
 }
 
 TYPED_TEST(NeighborListTest, SearchInKeptStorageFollowsMovingPoints) {
