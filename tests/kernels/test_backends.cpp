@@ -2,6 +2,8 @@
 // The same neighbour lists and operators under Kokkos Serial and Kokkos OpenMP: rows are sorted
 // and every sum runs in row order, so any difference is a race.
 #include "Discretization.hpp"
+#include <kernels/CorrectionRows.hpp>
+#include <tuple>
 
 #ifdef KOKKOS_ENABLE_OPENMP
 namespace {
@@ -13,6 +15,15 @@ template <class A, class B> void expectSame(const A& a, const B& b, const char* 
   size_t diff = 0;
   for (size_t k = 0; k < ha.size(); ++k) diff += ha.data()[k] != hb.data()[k] ? 1 : 0;
   EXPECT_EQ(diff, 0u) << what << " differs in " << diff << " of " << ha.size() << " entries";
+}
+
+template <class Space, int Dim> auto correctionRows(const IsphTest::Discretization<Space, Dim>& d) {
+  using Mem = typename Space::memory_space;
+  Isph::TensorView<Dim, Mem> G("Isph::Test::G", d.n), L("Isph::Test::L", d.n);
+  Isph::PointView<Dim, Mem> B("Isph::Test::B", d.n);
+  Isph::ScalarView<Mem> a("Isph::Test::rows", d.list.numPairs());
+  Isph::computeCorrectionsAndRows(Space(), d.nb, d.w, d.V(), G, L, B, a);
+  return std::make_tuple(G, L, B, a);
 }
 
 template <int Dim> void compareBackends(int m) {
@@ -30,6 +41,13 @@ template <int Dim> void compareBackends(int m) {
   expectSame(s.laplacian(s.field(f)), o.laplacian(o.field(f)), "corrected Laplacian");
   expectSame(s.laplacian(s.field(f), false), o.laplacian(o.field(f), false), "uncorrected Laplacian");
   expectSame(s.coefficients(), o.coefficients(), "Laplacian coefficients");
+  // the step's path: G, L, B and the rows from the host's row buffer (lanes summed in order)
+  const auto [sG, sL, sB, sa] = correctionRows(s);
+  const auto [oG, oL, oB, oa] = correctionRows(o);
+  expectSame(sG, oG, "G (one row buffer)");
+  expectSame(sL, oL, "L (one row buffer)");
+  expectSame(sB, oB, "B (one row buffer)");
+  expectSame(sa, oa, "Laplacian rows (one row buffer)");
 }
 
 }  // namespace
