@@ -7,6 +7,7 @@
 //   kernels_throughput [--dim 2|3|both] [--sizes N,N,...] [--repeats R] [--tiny] [--yaml]
 #include <kernels/CorrectedGradient.hpp>
 #include <kernels/CorrectedLaplacian.hpp>
+#include <kernels/CorrectionRows.hpp>
 #include <kernels/LaplacianCorrection.hpp>
 #include <kernels/Lattice.hpp>
 #include <kernels/NeighborList.hpp>
@@ -90,7 +91,11 @@ template <class Space, int Dim> void bench(long long target, int repeats, std::v
   const Stat correction = timeIt(repeats, [&] {
     computeVolumes(space, nb, w, V);
     copyToImages(space, pts.source, n, V);
-    computeCorrections(space, nb, w, ConstScalarView<Mem>(V), G, L);  // the step's path: G and L in one pass
+    computeCorrections(space, nb, w, ConstScalarView<Mem>(V), G, L);  // G and L in one pass, pair by pair
+  });
+  PointView<Dim, Mem> B("Isph::Bench::B", n);
+  const Stat correction_rows = timeIt(repeats, [&] {  // the step's path: G, L, B and the Laplacian rows from one row buffer
+    computeCorrectionsAndRows(space, nb, w, ConstScalarView<Mem>(V), G, L, B, coeff);
   });
   const Stat gradient =
       timeIt(repeats, [&] { correctedGradient(space, nb, w, ConstScalarView<Mem>(V), ConstTensorView<Dim, Mem>(G), ConstScalarView<Mem>(f), grad); });
@@ -105,6 +110,7 @@ template <class Space, int Dim> void bench(long long target, int repeats, std::v
                                                                     {"halo_mark", halo_mark},
                                                                     {"step_search", step_search},
                                                                     {"correction_tensors", correction},
+                                                                    {"correction_rows", correction_rows},
                                                                     {"gradient", gradient},
                                                                     {"laplacian", laplacian},
                                                                     {"laplacian_rows", rows_fill}})
