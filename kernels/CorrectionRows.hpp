@@ -12,7 +12,7 @@
 /// waiting: each pair's square root and division lay on one chain with its 41 sums, which did
 /// not fit the registers (measured on a perturbed 40^3 lattice, 111 pairs per row, portable
 /// build: 25 + 10 ns per pair for the corrections and the rows apart, 20 ns here; AVX-512 build
-/// 11 + 7 against 10.5). Device spaces, other compilers and rows on the device keep the
+/// 11 + 7 against 10.5). Device spaces and other compilers keep the
 /// pair-by-pair kernels.
 #include "CorrectedLaplacian.hpp"
 #include "LaplacianCorrection.hpp"
