@@ -70,8 +70,8 @@ template <class Key = ByValue> KOKKOS_INLINE_FUNCTION void shellSort(int* v, int
 
 constexpr int radix_sort_capacity = 1024;  ///< longest row the radix sort takes (its buffer)
 
-/// The cost of a least-significant-digit radix sort with `bits`-bit digits of n entries whose
-/// keys span range_bits: passes x (bins to clear and scan + two sweeps of the row).
+/// The digit (4 to 8 bits) whose least-significant-digit passes over n entries with keys
+/// spanning range_bits cost least: passes x (bins to clear and scan + two sweeps of the row).
 KOKKOS_INLINE_FUNCTION int radixDigitBits(int range_bits, int n) {
   int bits = 8;
   for (int b = 4, best = -1; b <= 8; ++b) {
@@ -84,10 +84,34 @@ KOKKOS_INLINE_FUNCTION int radixDigitBits(int range_bits, int n) {
   return bits;
 }
 
+/// Stable LSD radix passes over src[0, n) by the offset digit(e) = key(e) - lo, whose values
+/// span `range`, alternating between src and dst; returns the array holding the sorted entries.
+template <class T, class Digit> KOKKOS_INLINE_FUNCTION T* radixPasses(T* src, T* dst, int n, unsigned range, const Digit& digit) {
+  int range_bits = 0;
+  while (range_bits < 32 && (range >> range_bits) != 0) ++range_bits;
+  const int bits = radixDigitBits(range_bits, n), bins = 1 << bits;
+  const unsigned mask = static_cast<unsigned>(bins - 1);
+  for (int shift = 0; shift < 32 && (range >> shift) != 0; shift += bits) {
+    int start[256];
+    for (int b = 0; b < bins; ++b) start[b] = 0;
+    for (int k = 0; k < n; ++k) ++start[(digit(src[k]) >> shift) & mask];
+    for (int b = 0, sum = 0; b < bins; ++b) {
+      const int c = start[b];
+      start[b] = sum;
+      sum += c;
+    }
+    for (int k = 0; k < n; ++k) dst[start[(digit(src[k]) >> shift) & mask]++] = src[k];
+    T* t = src;
+    src = dst;
+    dst = t;
+  }
+  return src;
+}
+
 /// sortRow() for a key that is a lookup (the matrix column of a neighbour): each entry's key
 /// is read once and carried with it, key above value in one 64-bit word, so the passes sweep
 /// the row instead of gathering keys (3D bench rows of ~113 entries with keys spanning 19 bits
-/// take three passes: two gathers per entry per pass before).
+/// take three passes: two gathers per entry per pass before). 16 kB of buffers: host only.
 template <class Key> KOKKOS_INLINE_FUNCTION void sortRowByKey(int* v, int n, const Key& key) {
   using Word = unsigned long long;
   Word a[radix_sort_capacity], b[radix_sort_capacity];
@@ -98,27 +122,8 @@ template <class Key> KOKKOS_INLINE_FUNCTION void sortRowByKey(int* v, int n, con
     hi = k == 0 || c > hi ? c : hi;
     a[k] = static_cast<Word>(c) << 32 | static_cast<unsigned>(v[k]);
   }
-  const unsigned range = hi - lo;
-  int range_bits = 0;
-  while (range_bits < 32 && (range >> range_bits) != 0) ++range_bits;
-  const int bits = radixDigitBits(range_bits, n), bins = 1 << bits;
-  const unsigned mask = static_cast<unsigned>(bins - 1);
-  Word *src = a, *dst = b;
-  for (int shift = 0; shift < 32 && (range >> shift) != 0; shift += bits) {
-    int start[256];
-    for (int c = 0; c < bins; ++c) start[c] = 0;
-    for (int k = 0; k < n; ++k) ++start[((static_cast<unsigned>(src[k] >> 32) - lo) >> shift) & mask];
-    for (int c = 0, sum = 0; c < bins; ++c) {
-      const int t = start[c];
-      start[c] = sum;
-      sum += t;
-    }
-    for (int k = 0; k < n; ++k) dst[start[((static_cast<unsigned>(src[k] >> 32) - lo) >> shift) & mask]++] = src[k];
-    Word* t = src;
-    src = dst;
-    dst = t;
-  }
-  for (int k = 0; k < n; ++k) v[k] = static_cast<int>(static_cast<unsigned>(src[k]));
+  const Word* sorted = radixPasses(a, b, n, hi - lo, [lo](Word e) { return static_cast<unsigned>(e >> 32) - lo; });
+  for (int k = 0; k < n; ++k) v[k] = static_cast<int>(static_cast<unsigned>(sorted[k]));
 }
 
 /// Sorts v[0, n) by a non-negative key(v), ascending and stable: least-significant-digit radix
@@ -131,7 +136,9 @@ template <class Key> KOKKOS_INLINE_FUNCTION void sortRowByKey(int* v, int n, con
 /// radix_sort_capacity go to shellSort.
 template <class Key = ByValue> KOKKOS_INLINE_FUNCTION void sortRow(int* v, int n, const Key& key = {}) {
   if (n > radix_sort_capacity) return shellSort(v, n, key);
+#if !defined(__CUDA_ARCH__) && !defined(__HIP_DEVICE_COMPILE__) && !defined(__SYCL_DEVICE_ONLY__)
   if constexpr (!std::is_same_v<Key, ByValue>) return sortRowByKey(v, n, key);
+#endif
   int lo = 0, hi = 0;
   for (int k = 0; k < n; ++k) {
     const int c = key(v[k]);
@@ -139,29 +146,9 @@ template <class Key = ByValue> KOKKOS_INLINE_FUNCTION void sortRow(int* v, int n
     hi = k == 0 || c > hi ? c : hi;
   }
   int buffer[radix_sort_capacity];
-  int *src = v, *dst = buffer;
-  const unsigned range = static_cast<unsigned>(hi - lo);
-  int range_bits = 0;
-  while (range_bits < 32 && (range >> range_bits) != 0) ++range_bits;
-  const int bits = radixDigitBits(range_bits, n);  // the digit that costs least
-  const int bins = 1 << bits;
-  const unsigned mask = static_cast<unsigned>(bins - 1);
-  for (int shift = 0; shift < 32 && (range >> shift) != 0; shift += bits) {
-    int start[256];
-    for (int b = 0; b < bins; ++b) start[b] = 0;
-    for (int k = 0; k < n; ++k) ++start[(static_cast<unsigned>(key(src[k]) - lo) >> shift) & mask];
-    for (int b = 0, sum = 0; b < bins; ++b) {
-      const int c = start[b];
-      start[b] = sum;
-      sum += c;
-    }
-    for (int k = 0; k < n; ++k) dst[start[(static_cast<unsigned>(key(src[k]) - lo) >> shift) & mask]++] = src[k];
-    int* t = src;
-    src = dst;
-    dst = t;
-  }
-  if (src != v)
-    for (int k = 0; k < n; ++k) v[k] = src[k];
+  const int* sorted = radixPasses(v, buffer, n, static_cast<unsigned>(hi - lo), [&](int e) { return static_cast<unsigned>(key(e) - lo); });
+  if (sorted != v)
+    for (int k = 0; k < n; ++k) v[k] = sorted[k];
 }
 }  // namespace Detail
 
@@ -182,56 +169,52 @@ template <int Dim, class MemSpace> struct StencilVisit {
   ConstPointView<Dim, MemSpace> x;
   CellList<Dim, MemSpace> cells;
   double cut2;
-  /// The points within the cutoff of point i: a plain sum over each range, which the compiler
-  /// vectorises (the positions are one unit-stride array per direction).
-  KOKKOS_INLINE_FUNCTION size_t count(int i) const {
+  /// f(begin, end, xi, cx) for each range of candidates around point i (forStencilRanges), with
+  /// the point's position and the cell-ordered positions as plain arrays (the compiler does not
+  /// vectorise loads through a View).
+  template <class F> KOKKOS_INLINE_FUNCTION void forRanges(int i, const F& f) const {
     int c[Dim];
     double xi[Dim];
+    const double* cx[Dim];
     for (int d = 0; d < Dim; ++d) {
       xi[d] = x(i, d);
       c[d] = cells.grid.cellCoord(xi[d], d);
+      cx[d] = &cells.cell_x(0, d);
     }
-    const double* cx[Dim];  // plain arrays: the compiler does not vectorise loads through a View
-    for (int d = 0; d < Dim; ++d) cx[d] = &cells.cell_x(0, d);
+    forStencilRanges<Dim, MemSpace>(cells.grid, cells.cell_offset, c, [&](int begin, int end) { f(begin, end, xi, cx); });
+  }
+  KOKKOS_INLINE_FUNCTION static double distance2(const double (&xi)[Dim], const double* const (&cx)[Dim], int p) {
+    double r2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      const double e = xi[d] - cx[d][p];
+      r2 += e * e;
+    }
+    return r2;
+  }
+  /// The points within the cutoff of point i: a plain sum over each range, which the compiler
+  /// vectorises (the positions are one unit-stride array per direction).
+  KOKKOS_INLINE_FUNCTION size_t count(int i) const {
     const double cut = cut2;
     size_t total = 0;
-    forStencilRanges<Dim, MemSpace>(cells.grid, cells.cell_offset, c, [&](int begin, int end) {
+    forRanges(i, [&](int begin, int end, const double(&xi)[Dim], const double* const(&cx)[Dim]) {
       double inside = 0.0;  // a double: SSE2 has no 64-bit integer compare, so an integer count does not vectorise
-      for (int p = begin; p < end; ++p) {
-        double r2 = 0.0;
-        for (int d = 0; d < Dim; ++d) {
-          const double e = xi[d] - cx[d][p];
-          r2 += e * e;
-        }
-        inside += r2 < cut ? 1.0 : 0.0;
-      }
+      for (int p = begin; p < end; ++p) inside += distance2(xi, cx, p) < cut ? 1.0 : 0.0;
       total += static_cast<size_t>(inside);
     });
     return total;
   }
-  /// Writes the points within the cutoff of point i (their indices from `points`) to out(k),
-  /// k = start, start + 1, ... (at most up to last); returns the end. A store per candidate,
-  /// kept only if k moves past it.
-  template <class Out> KOKKOS_INLINE_FUNCTION size_t fill(int i, const Kokkos::View<int*, MemSpace>& points, const Out& out, size_t start, size_t last) const {
-    int c[Dim];
-    double xi[Dim];
-    for (int d = 0; d < Dim; ++d) {
-      xi[d] = x(i, d);
-      c[d] = cells.grid.cellCoord(xi[d], d);
-    }
-    const double* cx[Dim];
-    for (int d = 0; d < Dim; ++d) cx[d] = &cells.cell_x(0, d);
+  /// Writes the points within the cutoff of point i (their indices) to out(k), k = start,
+  /// start + 1, ... (at most up to last); returns the end. A store per candidate, kept only if
+  /// k moves past it.
+  template <class Out> KOKKOS_INLINE_FUNCTION size_t fill(int i, const Out& out, size_t start, size_t last) const {
     const double cut = cut2;
+    const auto points = cells.cell_points;
     size_t k = start;
-    forStencilRanges<Dim, MemSpace>(cells.grid, cells.cell_offset, c, [&](int begin, int end) {
+    forRanges(i, [&](int begin, int end, const double(&xi)[Dim], const double* const(&cx)[Dim]) {
       for (int p = begin; p < end; ++p) {
-        double r2 = 0.0;
-        for (int d = 0; d < Dim; ++d) {
-          const double t = xi[d] - cx[d][p];
-          r2 += t * t;
-        }
+        const bool inside = distance2(xi, cx, p) < cut;
         if (k < last) out(k) = points(p);
-        k += r2 < cut ? 1 : 0;
+        k += inside ? 1 : 0;
       }
     });
     return k;
@@ -258,9 +241,8 @@ NeighborList<typename ExecSpace::memory_space> findNeighbors(const ExecSpace& sp
   const size_t total = countsToOffsets(space, "Isph::NeighborList::scan", offset, n_rows);
   Detail::ensureLength(store.index, "Isph::NeighborList::index", total);
   const auto index = store.index;
-  const auto cpts = store.cells.cell_points;
   Kokkos::parallel_for(
-      "Isph::NeighborList::fill", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) { visit.fill(i, cpts, index, offset(i), offset(i + 1)); });
+      "Isph::NeighborList::fill", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) { visit.fill(i, index, offset(i), offset(i + 1)); });
   Kokkos::parallel_for(  // its own kernel: the sort's buffers stay out of the search's registers
       "Isph::NeighborList::sort", Policy(space, 0, n_rows),
       KOKKOS_LAMBDA(int i) { Detail::sortRow(index.data() + offset(i), static_cast<int>(offset(i + 1) - offset(i)), key); });
