@@ -162,8 +162,23 @@ template <int Dim, class MemSpace> struct NeighborSearch {
 };
 
 namespace Detail {
+/// sortRow() as a call of its own (host only: the Serial scan), so that its buffers stay out of the search's frame.
+template <class Key> [[gnu::noinline]] KOKKOS_FUNCTION void sortRowOutOfLine(int* v, int n, const Key& key) {
+  sortRow(v, n, key);
+}
+
+/// True for execution spaces that run a parallel_scan's rows once each, in order (Serial: one
+/// pass with final = true), so that a row can be written where the scan says it starts.
+template <class ExecSpace> constexpr bool scansInOrder() {
+#ifdef KOKKOS_ENABLE_SERIAL
+  return std::is_same_v<ExecSpace, Kokkos::Serial>;
+#else
+  return false;
+#endif
+}
+
 /// The cell-ordered points within the cutoff of a point: count() and fill() for the search's
-/// two passes. Neither branches on the distance test (true for about a quarter of the
+/// passes. Neither branches on the distance test (true for about a quarter of the
 /// candidates, at random: as a branch it was mispredicted most of the time).
 template <int Dim, class MemSpace> struct StencilVisit {
   ConstPointView<Dim, MemSpace> x;
@@ -220,6 +235,28 @@ template <int Dim, class MemSpace> struct StencilVisit {
     return k;
   }
 };
+
+/// The search in one scan (sequential spaces only: scansInOrder): each row is counted as it is
+/// written at the end of the rows before it (its stray stores past its end land where the next
+/// row writes) and sorted while it is in L1. False (and nothing usable written) if the pairs do
+/// not fit in `index`; `total` is their number either way.
+template <class ExecSpace, int Dim, class MemSpace, class Key>
+bool searchInOnePass(const ExecSpace& space, const StencilVisit<Dim, MemSpace>& visit, int n_rows, const Kokkos::View<size_t*, MemSpace>& offset,
+                     const Kokkos::View<int*, MemSpace>& index, const Key& key, size_t& total) {
+  const size_t room = index.extent(0);
+  if (room == 0) return false;  // the first search: nothing kept to write into
+  Kokkos::parallel_scan(
+      "Isph::NeighborList::countAndFill", Kokkos::RangePolicy<ExecSpace>(space, 0, n_rows + 1),
+      KOKKOS_LAMBDA(int i, size_t& start, bool) {
+        offset(i) = start;  // row n_rows: the total
+        if (i == n_rows) return;
+        const size_t end = visit.fill(i, index, start, room);
+        if (end <= room) sortRowOutOfLine(index.data() + start, static_cast<int>(end - start), key);
+        start = end;
+      },
+      total);
+  return total <= room;
+}
 }  // namespace Detail
 
 /// Neighbours of the first n_rows of the n points x, within `cutoff` (r^2 < cutoff^2), into
@@ -236,20 +273,27 @@ NeighborList<typename ExecSpace::memory_space> findNeighbors(const ExecSpace& sp
   if (static_cast<int>(store.offset.extent(0)) != n_rows + 1)
     store.offset = Kokkos::View<size_t*, Mem>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::NeighborList::offset"), n_rows + 1);
   const auto offset = store.offset;
-  Kokkos::parallel_for(
-      "Isph::NeighborList::count", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) { offset(i) = visit.count(i); });
-  const size_t total = countsToOffsets(space, "Isph::NeighborList::scan", offset, n_rows);
-  Detail::ensureLength(store.index, "Isph::NeighborList::index", total);
-  const auto index = store.index;
-  Kokkos::parallel_for(
-      "Isph::NeighborList::fill", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) { visit.fill(i, index, offset(i), offset(i + 1)); });
-  Kokkos::parallel_for(  // its own kernel: the sort's buffers stay out of the search's registers
-      "Isph::NeighborList::sort", Policy(space, 0, n_rows),
-      KOKKOS_LAMBDA(int i) { Detail::sortRow(index.data() + offset(i), static_cast<int>(offset(i + 1) - offset(i)), key); });
+  // one pass where a scan runs its rows in order and the storage kept from the last search
+  // holds the pairs; else (or if they outgrew it) count, offsets, fill and sort
+  size_t total = 0;
+  bool written = false;
+  if constexpr (Detail::scansInOrder<ExecSpace>()) written = Detail::searchInOnePass(space, visit, n_rows, offset, store.index, key, total);
+  if (!written) {  // what threads and GPUs do (they run a scan's rows in any order)
+    Kokkos::parallel_for(
+        "Isph::NeighborList::count", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) { offset(i) = visit.count(i); });
+    total = countsToOffsets(space, "Isph::NeighborList::scan", offset, n_rows);
+    Detail::ensureLength(store.index, "Isph::NeighborList::index", total);
+    const auto index = store.index;
+    Kokkos::parallel_for(
+        "Isph::NeighborList::fill", Policy(space, 0, n_rows), KOKKOS_LAMBDA(int i) { visit.fill(i, index, offset(i), offset(i + 1)); });
+    Kokkos::parallel_for(  // its own kernel: the sort's buffers stay out of the search's registers
+        "Isph::NeighborList::sort", Policy(space, 0, n_rows),
+        KOKKOS_LAMBDA(int i) { Detail::sortRow(index.data() + offset(i), static_cast<int>(offset(i + 1) - offset(i)), key); });
+  }
   NeighborList<Mem> list;
   list.n_rows = n_rows;
   list.offset = offset;
-  list.index = Kokkos::subview(index, Kokkos::make_pair(size_t(0), total));
+  list.index = Kokkos::subview(store.index, Kokkos::make_pair(size_t(0), total));
   return list;
 }
 

@@ -209,7 +209,9 @@ TYPED_TEST(NeighborListTest, RowSortAgainstStdSort) {
 TYPED_TEST(NeighborListTest, SearchInKeptStorageFollowsMovingPoints) {
   // the step's search: the same storage every call, the points moved in between (more pairs,
   // then fewer); each result equals brute force, rows ordered by a key (here: reversed index,
-  // as the step orders by matrix column), and once the storage has settled it is not replaced
+  // as the step orders by matrix column), and once the storage has settled it is not replaced.
+  // On Serial, calls 2 and 3 take the one-pass search (count, fill and sort in one scan) and
+  // call 1, whose pairs outgrow the storage, falls back to the two passes after it
   using Space = TypeParam;
   using Mem = typename Space::memory_space;
   struct Reversed {
