@@ -162,7 +162,8 @@ template <int Dim, class MemSpace> struct NeighborSearch {
 };
 
 namespace Detail {
-/// sortRow() as a call of its own (host only: the Serial scan), so that its buffers stay out of the search's frame.
+/// sortRow() as a call of its own, so that its buffers stay out of the frame of the one-pass
+/// search (searchInOnePass, its only caller: Serial).
 template <class Key> [[gnu::noinline]] KOKKOS_FUNCTION void sortRowOutOfLine(int* v, int n, const Key& key) {
   sortRow(v, n, key);
 }
