@@ -2,20 +2,25 @@
 #pragma once
 /// \brief Uniform cell list over the bounding box of a point set, built by Kokkos kernels
 /// (bound, bin, count, scan, fill), with a copy of the positions in cell order. Cells are at
-/// least cutoff / cells_per_cutoff wide, so every pair closer than the cutoff lies within
-/// `reach` cells along each axis; half-cutoff cells (the default) look at (5/2)^3 = 15.6 cutoff
-/// volumes around a point in 3D instead of 27, and a row of cells along x is one contiguous
-/// range of the cell-ordered points.
+/// least half the cutoff wide, so every pair closer than the cutoff lies within
+/// cells_per_cutoff = 2 cells along each axis: a point's stencil of 5^Dim half-cutoff cells holds
+/// (5/2)^3 = 15.6 cutoff volumes in 3D instead of 27 (the search prunes it further to the cells
+/// the sphere reaches, NeighborList.hpp), and a row of cells along x is one contiguous range of
+/// the cell-ordered points.
 #include "Types.hpp"
 #include <string>
 
 namespace Isph {
 
+/// Cells per cutoff: at most 2 * cells_per_cutoff + 1 cells along an axis are within the
+/// cutoff of a point.
+constexpr int cells_per_cutoff = 2;
+
 template <int Dim> struct CellGrid {
   double lo[Dim];
   double inv_size[Dim];
+  double size[Dim];  ///< the cells' width along each axis (the grid's extent if one cell)
   int n[Dim];
-  int reach = 1;  ///< cells to search on each side
 
   KOKKOS_INLINE_FUNCTION int cellCoord(double x, int d) const {
     const int c = static_cast<int>((x - lo[d]) * inv_size[d]);
@@ -53,12 +58,11 @@ template <class View> void ensureLength(View& v, const char* label, size_t size)
 
 /// The grid: cells at least cutoff / cells_per_cutoff wide over [lo, hi], coarsened if the set
 /// is so sparse that cells would outnumber the points.
-template <int Dim> CellGrid<Dim> cellGrid(const double* lo, const double* hi, int n, double cutoff, int cells_per_cutoff) {
+template <int Dim> CellGrid<Dim> cellGrid(const double* lo, const double* hi, int n, double cutoff) {
   CellGrid<Dim> g;
   // cells a little wider than the cutoff, so that rounding in the binning cannot split a pair
   // across non-adjacent cells
   double size = cutoff / cells_per_cutoff * (1.0 + 1e-9);
-  g.reach = cells_per_cutoff;
   for (;;) {
     long long cells = 1;
     for (int d = 0; d < Dim; ++d) {
@@ -73,6 +77,7 @@ template <int Dim> CellGrid<Dim> cellGrid(const double* lo, const double* hi, in
     g.lo[d] = lo[d];
     const double extent = hi[d] - lo[d];
     g.inv_size[d] = g.n[d] > 1 ? g.n[d] / extent : 0.0;
+    g.size[d] = g.n[d] > 1 ? extent / g.n[d] : extent;
   }
   return g;
 }
@@ -83,7 +88,7 @@ template <int Dim> CellGrid<Dim> cellGrid(const double* lo, const double* hi, in
 /// whatever the thread count.
 template <class ExecSpace, int Dim>
 void binPoints(const ExecSpace& space, const ConstPointView<Dim, typename ExecSpace::memory_space>& x, int n, double cutoff,
-               CellList<Dim, typename ExecSpace::memory_space>& list, int cells_per_cutoff = 2) {
+               CellList<Dim, typename ExecSpace::memory_space>& list) {
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   // bounding box, one min and one max reduction per direction (deterministic)
   double lo[Dim], hi[Dim];
@@ -104,7 +109,7 @@ void binPoints(const ExecSpace& space, const ConstPointView<Dim, typename ExecSp
         },
         Kokkos::Max<double>(hi[d]));
   }
-  list.grid = Detail::cellGrid<Dim>(lo, hi, n, cutoff, cells_per_cutoff);
+  list.grid = Detail::cellGrid<Dim>(lo, hi, n, cutoff);
   const CellGrid<Dim> grid = list.grid;
   const int ncell = grid.numCells();
   Detail::ensureLength(list.cell_offset, "Isph::CellList::offset", ncell + 1);
@@ -157,9 +162,9 @@ void binPoints(const ExecSpace& space, const ConstPointView<Dim, typename ExecSp
 /// The cell list of the first n points of x, in storage of its own.
 template <class ExecSpace, int Dim>
 CellList<Dim, typename ExecSpace::memory_space> buildCellList(const ExecSpace& space, const ConstPointView<Dim, typename ExecSpace::memory_space>& x, int n,
-                                                              double cutoff, int cells_per_cutoff = 2) {
+                                                              double cutoff) {
   CellList<Dim, typename ExecSpace::memory_space> list;
-  binPoints(space, x, n, cutoff, list, cells_per_cutoff);
+  binPoints(space, x, n, cutoff, list);
   return list;
 }
 

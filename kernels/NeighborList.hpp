@@ -18,32 +18,60 @@ template <class MemSpace> struct NeighborList {
 };
 
 namespace Detail {
-/// Calls f(begin, end) for each range of cell-ordered points around cell c: one range per row of
-/// cells along x (consecutive cells there are consecutive in the cell order). An f that returns
-/// bool stops the visit by returning true.
+/// Calls f(begin, end) for each range of cell-ordered points that can hold a point within
+/// `cutoff` of xi: one range per row of cells along x (consecutive cells there are consecutive in
+/// the cell order), rows in cell order. A row whose cells are all further than the cutoff (across
+/// x) is skipped, and a row's range spans only its cells that the sphere reaches: in 3D with
+/// half-cutoff cells that leaves 2.5 candidates per point within the cutoff instead of 3.7 (the
+/// whole stencil), the same points in the same order. An f that returns bool stops the visit by
+/// returning true.
 template <int Dim, class MemSpace, class F>
-KOKKOS_INLINE_FUNCTION void forStencilRanges(const CellGrid<Dim>& g, const Kokkos::View<int*, MemSpace>& offset, const int c[Dim], const F& f) {
-  const int R = g.reach, side = 2 * R + 1;
-  int rows = 1;
-  for (int d = 1; d < Dim; ++d) rows *= side;
-  const int x0 = c[0] - R < 0 ? 0 : c[0] - R, x1 = c[0] + R >= g.n[0] ? g.n[0] - 1 : c[0] + R;
-  for (int s = 0; s < rows; ++s) {
-    int lo[Dim], hi[Dim];
-    lo[0] = x0;
-    hi[0] = x1;
-    bool inside = true;
-    int code = s;
-    for (int d = 1; d < Dim; ++d) {
-      lo[d] = hi[d] = c[d] + code % side - R;
-      code /= side;
-      inside = inside && lo[d] >= 0 && lo[d] < g.n[d];
+KOKKOS_INLINE_FUNCTION void forStencilRanges(const CellGrid<Dim>& g, const Kokkos::View<int*, MemSpace>& offset, const double xi[Dim], double cutoff,
+                                             const F& f) {
+  constexpr int span = 2 * cells_per_cutoff + 1;  // cells along an axis within the cutoff
+  // pad: never a cell too few (rounding); below the cells' own margin over half the cutoff
+  // (CellList.hpp), so that the padded reach still spans at most `span` cells
+  const double pad = 2.5e-10 * cutoff, cut2 = cutoff * cutoff;
+  int lo[Dim], hi[Dim], c[Dim];
+  double e2[Dim][span];  // squared distance from xi to the cells lo[d] ... hi[d] along axis d
+  for (int d = 0; d < Dim; ++d) {
+    lo[d] = g.cellCoord(xi[d] - cutoff - pad, d);
+    const int top = g.cellCoord(xi[d] + cutoff + pad, d);
+    hi[d] = top < lo[d] + span - 1 ? top : lo[d] + span - 1;
+    for (int k = 0; k < span; ++k) {
+      const double a = g.lo[d] + (lo[d] + k) * g.size[d] - pad, b = a + g.size[d] + 2.0 * pad;
+      const double e = g.n[d] == 1 ? 0.0 : (xi[d] < a ? a - xi[d] : (xi[d] > b ? xi[d] - b : 0.0));
+      e2[d][k] = lo[d] + k <= hi[d] ? e * e : cut2;
     }
-    if (!inside) continue;
-    if constexpr (std::is_same_v<decltype(f(0, 0)), bool>) {
-      if (f(offset(g.cellIndex(lo)), offset(g.cellIndex(hi) + 1))) return;  // f asked to stop
-    } else {
-      f(offset(g.cellIndex(lo)), offset(g.cellIndex(hi) + 1));
+    c[d] = lo[d];
+  }
+  const int m = g.cellCoord(xi[0], 0) - lo[0];  // xi's cell along x (clamped to the grid)
+  for (;;) {
+    double across = 0.0;
+    for (int d = 1; d < Dim; ++d) across += e2[d][c[d] - lo[d]];
+    // the row's cells along x within reach: the distances fall towards xi's own cell (m) and
+    // rise after it, so those out of reach are a prefix and a suffix (counted, not searched)
+    const double room = cut2 - across;
+    int out_before = 0, in_after = 0;
+    for (int k = 0; k < span; ++k) {
+      out_before += k < m && e2[0][k] >= room ? 1 : 0;
+      in_after += k > m && e2[0][k] < room ? 1 : 0;
     }
+    if (e2[0][m] < room) {
+      c[0] = lo[0] + out_before;
+      const int begin = offset(g.cellIndex(c));
+      c[0] = lo[0] + m + in_after;
+      const int end = offset(g.cellIndex(c) + 1);
+      if constexpr (std::is_same_v<decltype(f(0, 0)), bool>) {
+        if (f(begin, end)) return;  // f asked to stop
+      } else {
+        f(begin, end);
+      }
+    }
+    int d = 1;  // the next row, in cell order
+    for (; d < Dim && c[d] == hi[d]; ++d) c[d] = lo[d];
+    if (d >= Dim) return;
+    ++c[d];
   }
 }
 
@@ -184,20 +212,18 @@ template <class ExecSpace> constexpr bool scansInOrder() {
 template <int Dim, class MemSpace> struct StencilVisit {
   ConstPointView<Dim, MemSpace> x;
   CellList<Dim, MemSpace> cells;
-  double cut2;
+  double cutoff, cut2;
   /// f(begin, end, xi, cx) for each range of candidates around point i (forStencilRanges), with
   /// the point's position and the cell-ordered positions as plain arrays (the compiler does not
   /// vectorise loads through a View).
   template <class F> KOKKOS_INLINE_FUNCTION void forRanges(int i, const F& f) const {
-    int c[Dim];
     double xi[Dim];
     const double* cx[Dim];
     for (int d = 0; d < Dim; ++d) {
       xi[d] = x(i, d);
-      c[d] = cells.grid.cellCoord(xi[d], d);
       cx[d] = &cells.cell_x(0, d);
     }
-    forStencilRanges<Dim, MemSpace>(cells.grid, cells.cell_offset, c, [&](int begin, int end) { f(begin, end, xi, cx); });
+    forStencilRanges<Dim, MemSpace>(cells.grid, cells.cell_offset, xi, cutoff, [&](int begin, int end) { f(begin, end, xi, cx); });
   }
   KOKKOS_INLINE_FUNCTION static double distance2(const double (&xi)[Dim], const double* const (&cx)[Dim], int p) {
     double r2 = 0.0;
@@ -270,7 +296,7 @@ NeighborList<typename ExecSpace::memory_space> findNeighbors(const ExecSpace& sp
   using Mem = typename ExecSpace::memory_space;
   using Policy = Kokkos::RangePolicy<ExecSpace>;
   binPoints(space, x, n, cutoff, store.cells);
-  const Detail::StencilVisit<Dim, Mem> visit{x, store.cells, cutoff * cutoff};
+  const Detail::StencilVisit<Dim, Mem> visit{x, store.cells, cutoff, cutoff * cutoff};
   if (static_cast<int>(store.offset.extent(0)) != n_rows + 1)
     store.offset = Kokkos::View<size_t*, Mem>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "Isph::NeighborList::offset"), n_rows + 1);
   const auto offset = store.offset;
@@ -321,14 +347,10 @@ void markNeighbors(const ExecSpace& space, const ConstPointView<Dim, typename Ex
   const double cut2 = cutoff * cutoff;
   Kokkos::parallel_for(
       "Isph::NeighborList::mark", Kokkos::RangePolicy<ExecSpace>(space, 0, n - n_rows), KOKKOS_LAMBDA(int k) {
-        int c[Dim];
         double y[Dim];
-        for (int d = 0; d < Dim; ++d) {
-          y[d] = x(n_rows + k, d);
-          c[d] = grid.cellCoord(y[d], d);  // clamped: the stencil of the border cell still reaches
-        }
+        for (int d = 0; d < Dim; ++d) y[d] = x(n_rows + k, d);  // outside the cells: clamped to the border's
         bool found = false;
-        Detail::forStencilRanges<Dim, Mem>(grid, coff, c, [&](int begin, int end) {
+        Detail::forStencilRanges<Dim, Mem>(grid, coff, y, cutoff, [&](int begin, int end) {
           for (int p = begin; p < end && !found; ++p) {
             double r2 = 0.0;
             for (int d = 0; d < Dim; ++d) {

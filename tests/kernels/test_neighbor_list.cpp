@@ -285,3 +285,57 @@ TYPED_TEST(NeighborListTest, HaloMarksExactlyTheCandidatesNearAnOwnedPoint) {
   EXPECT_GT(marked, 100);
   EXPECT_LT(marked, 1200);
 }
+
+TEST(NeighborStencil, VisitsOnlyTheCellsTheSphereReaches) {
+  // a perturbed 3D lattice, cutoff 3 spacings (the bench's ~112 pairs per point): the whole
+  // stencil of 5^3 half-cutoff cells would hold 3.7 candidates per pair, the pruned one 2.5;
+  // every pair is among them and they come in cell order
+  using Mem = Kokkos::HostSpace;
+  const int side = 24, n = side * side * side;
+  const double cutoff = 3.0;
+  const auto p = [&] {
+    std::vector<std::array<double, 3>> q(n);
+    for (int i = 0; i < n; ++i)
+      for (int d = 0; d < 3; ++d) q[i][d] = (d == 0 ? i % side : d == 1 ? (i / side) % side : i / (side * side)) + 0.25 * uniformSigned(5, i, d);
+    return q;
+  }();
+  auto x = fromHost<3, Kokkos::Serial>(p);
+  CellList<3, Mem> cells;
+  binPoints(Kokkos::Serial(), ConstPointView<3, Mem>(x), n, cutoff, cells);
+  long long candidates = 0, pairs = 0, rows = 0;
+  for (int i = 0; i < n; ++i) {
+    const bool interior = [&] {
+      for (int d = 0; d < 3; ++d)
+        if (p[i][d] < cutoff + 1 || p[i][d] > side - 2 - cutoff) return false;
+      return true;
+    }();
+    const double xi[3] = {p[i][0], p[i][1], p[i][2]};
+    int last_end = -1;
+    long long in = 0, seen = 0;
+    Detail::forStencilRanges<3, Mem>(cells.grid, cells.cell_offset, xi, cutoff, [&](int begin, int end) {
+      ASSERT_GT(begin, last_end - 1) << "ranges in cell order";
+      last_end = end;
+      seen += end - begin;
+      for (int q = begin; q < end; ++q) {
+        double r2 = 0.0;
+        for (int d = 0; d < 3; ++d) r2 += (xi[d] - cells.cell_x(q, d)) * (xi[d] - cells.cell_x(q, d));
+        in += r2 < cutoff * cutoff;
+      }
+    });
+    long long want = 0;
+    for (int j = 0; j < n; ++j) {
+      double r2 = 0.0;
+      for (int d = 0; d < 3; ++d) r2 += (p[i][d] - p[j][d]) * (p[i][d] - p[j][d]);
+      want += r2 < cutoff * cutoff;
+    }
+    ASSERT_EQ(in, want) << "point " << i;
+    if (!interior) continue;
+    candidates += seen;
+    pairs += in;
+    ++rows;
+  }
+  ASSERT_GT(rows, 1000);
+  const double ratio = static_cast<double>(candidates) / static_cast<double>(pairs);
+  EXPECT_LT(ratio, 2.7) << "candidates per pair";
+  EXPECT_GT(ratio, 1.5);
+}
