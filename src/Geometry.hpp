@@ -197,24 +197,58 @@ private:
     return v;
   }
 
+  /// The gradient of voxelPhi at x (central differences a voxel either side: over half a voxel
+  /// the normals around a sphere of 10 voxels were 8.9 degrees off on average, here 6.4);
+  /// returns |g|^2.
+  KOKKOS_INLINE_FUNCTION double voxelGradient(const double (&x)[Dim], double (&g)[Dim]) const {
+    const double step = voxels_.h;
+    double len2 = 0.0;
+    for (int c = 0; c < Dim; ++c) {
+      double a[Dim], b[Dim];
+      for (int e = 0; e < Dim; ++e) a[e] = b[e] = x[e];
+      a[c] += step;
+      b[c] -= step;
+      g[c] = (voxelPhi(a) - voxelPhi(b)) / (2.0 * step);
+      len2 += g[c] * g[c];
+    }
+    return len2;
+  }
+
+  /// The voxel image's signed distance at x and the unit normal out of its solid: the distance
+  /// to the zero level set of the interpolated field, found by closest-point steps
+  /// y <- y - phi(y) grad phi / |grad phi|^2 from x. The field itself (the distance to the other
+  /// phase's nearest voxel centre less half a voxel) is exact where the surface lies along the
+  /// voxel faces but short where it is oblique to them, the nearest centre of the other phase
+  /// lying beside the normal: the bead pack's voxel wall particles sat 0.13-0.22 voxels too
+  /// shallow, and the CI slab's pressure drop came out 5.8% below the spheres'. Its zero level
+  /// set (midway between the two phases' centres) is unbiased. The normal is the field's
+  /// gradient at x. A point whose steps do not reach the surface (a ridge of the field between
+  /// two solids) keeps the field's value.
+  KOKKOS_INLINE_FUNCTION double voxelDistance(const double (&x)[Dim], double (&n)[Dim]) const {
+    const double h = voxels_.h, phi0 = voxelPhi(x);
+    double len2 = voxelGradient(x, n), len = Math::sqrt(len2);
+    for (int c = 0; c < Dim; ++c) n[c] = len > 0.0 ? n[c] / len : (c == 0 ? 1.0 : 0.0);
+    double y[Dim], g[Dim], phi = phi0;
+    for (int c = 0; c < Dim; ++c) y[c] = x[c];
+    for (int it = 0; it < 12 && Kokkos::Experimental::fabs(phi) > 1e-4 * h; ++it) {
+      const double g2 = voxelGradient(y, g);
+      if (!(g2 > 1e-4)) break;  // flat: a ridge or the image's border
+      for (int c = 0; c < Dim; ++c) y[c] -= phi * g[c] / g2;
+      phi = voxelPhi(y);
+    }
+    if (Kokkos::Experimental::fabs(phi) > 0.01 * h) return phi0;  // no surface reached
+    double d2 = 0.0, r[Dim];
+    for (int c = 0; c < Dim; ++c) {
+      r[c] = x[c] - y[c];
+      d2 += r[c] * r[c];
+    }
+    const double d = Math::sqrt(d2), side = phi0 < 0.0 ? -1.0 : 1.0;
+    return side * d;
+  }
+
   /// Signed distance to one solid (> 0 outside) and the unit normal out of it.
   KOKKOS_INLINE_FUNCTION double distance(const Solid& s, const double (&x)[Dim], double (&n)[Dim]) const {
-    if (s.type == Solid::Voxels) {  // the image's distance; the normal its gradient (central differences, half a voxel)
-      const double step = 0.5 * voxels_.h;
-      double len = 0.0;
-      for (int c = 0; c < Dim; ++c) {
-        double a[Dim], b[Dim];
-        for (int e = 0; e < Dim; ++e) a[e] = b[e] = x[e];
-        a[c] += step;
-        b[c] -= step;
-        const double pa = voxelPhi(a), pb = voxelPhi(b);
-        n[c] = pa - pb;
-        len += n[c] * n[c];
-      }
-      len = Math::sqrt(len);
-      for (int c = 0; c < Dim; ++c) n[c] = len > 0.0 ? n[c] / len : (c == 0 ? 1.0 : 0.0);
-      return voxelPhi(x);
-    }
+    if (s.type == Solid::Voxels) return voxelDistance(x, n);
     double r[Dim];
     for (int c = 0; c < Dim; ++c) r[c] = x[c] - s.a[c];
     if (s.type == Solid::Plane) {

@@ -14,8 +14,9 @@ usage: test_bead_pack.py ISPH DECK BEADS     (exit 77, skipped, if the bead file
     velocity between the measuring planes (inside the pack) is the prescribed one within 3%
   - 2 ranks give the one-rank pressure drop (1e-6 relative)
   - the same slab from a voxel image of it (voxels of dx/8, written here from the bead file; its
-    solid by the distance transform, src/VoxelImage.cpp) gives the same particles (porosity to
-    0.1%); its pressure drop is printed against the spheres' (the issue's 3% is not met);
+    solid by the distance transform, src/VoxelImage.cpp; the walls' depths by the distance to its
+    zero level set, src/Geometry.hpp) gives the same particles (porosity to 0.1%) and the spheres'
+    pressure drop within 3%;
     a 2D dataset and a float one exit 2 naming the key
 """
 import math, os, sys, tempfile
@@ -98,8 +99,8 @@ check(code == 0 and r is not None and r["valid"], f"the slab from its voxel imag
 if spheres and r:
     s_, v_ = spheres, r["error"]["bead_pack"]
     rel = (v_["pressure_drop"] - s_["pressure_drop"]) / s_["pressure_drop"]
-    print(f"  voxel image: pressure drop {v_['pressure_drop']:.4f} Pa against the spheres' {s_['pressure_drop']:.4f} ({rel:+.2%}; "
-          "the issue asks 3%: not met, see README 'The bead pack')")
+    check(abs(rel) < 0.03, f"voxel image: pressure drop {v_['pressure_drop']:.4f} Pa within 3% of the spheres' {s_['pressure_drop']:.4f} ({rel:+.2%}; "
+          "with the voxel field's own distance, short where the surface is oblique to the voxels: -5.75%)")
     relp = abs(v_["porosity"] - s_["porosity"]) / s_["porosity"]
     check(relp < 1e-3, f"voxel image: the same particles, porosity {v_['porosity']:.4f} against the spheres' {s_['porosity']:.4f} ({relp:.2%} < 0.1%); "
           f"the image's own {v_['porosity_geometry']:.4f}")

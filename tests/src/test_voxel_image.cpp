@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The voxel image's signed distance (src/VoxelImage.cpp): exact for a solid half-space (the
 // surface on the voxel faces), within half a voxel of a sphere's exact distance (the surface half
-// a voxel from the other phase's centres), negative inside, and +infinity-like without solid.
+// a voxel from the other phase's centres), negative inside, and +infinity-like without solid;
+// the geometry's distance from it (src/Geometry.hpp: to the field's zero level set) unbiased
+// around a sphere, where the field itself is short by a good part of a voxel.
+#include <src/Geometry.hpp>
 #include <src/VoxelImage.hpp>
 #include <gtest/gtest.h>
 #include <cmath>
+#include <random>
 
 using namespace Isph;
 
@@ -66,7 +70,72 @@ TEST(VoxelImage, NoSolidIsFarFromEverything) {
   for (float p : phi) EXPECT_GT(p, 1e29f);
 }
 
+TEST(VoxelImage, GeometryDistanceAroundASphereIsUnbiased) {
+  // a sphere of 10 voxels' radius; points within 4 voxels of its surface, in random directions
+  VoxelImage im = image(32, 0.1);
+  const double c[3] = {1.55, 1.7, 1.9}, R = 1.0;
+  for (int z = 0; z < im.n[2]; ++z)
+    for (int y = 0; y < im.n[1]; ++y)
+      for (int x = 0; x < im.n[0]; ++x) im.solid[at(im, x, y, z)] = std::hypot(x * im.h - c[0], y * im.h - c[1], z * im.h - c[2]) < R;
+  const auto phi = signedDistance(im);
+  VoxelField f;
+  Kokkos::View<float*, MemSpace> d("Isph::Test::phi", phi.size());
+  for (std::size_t i = 0; i < phi.size(); ++i) d(i) = phi[i];
+  f.phi = d;
+  f.h = im.h;
+  for (int a = 0; a < 3; ++a) f.n[a] = im.n[a];
+  Solid s;
+  s.type = Solid::Voxels;
+  Box<3> box{};
+  for (int a = 0; a < 3; ++a) box.hi[a] = im.n[a] * im.h;
+  const Geometry<3> geometry({s}, box, 0.0, f);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> depth(-4.0 * im.h, 4.0 * im.h);
+  double sum = 0.0, sum2 = 0.0, angle_sum = 0.0;
+  const int samples = 4000;
+  for (int k = 0; k < samples; ++k) {
+    double e[3], len = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      e[a] = normal(rng);
+      len += e[a] * e[a];
+    }
+    len = std::sqrt(len);
+    const double t = depth(rng);
+    double x[3];
+    for (int a = 0; a < 3; ++a) x[a] = c[a] + (R + t) * e[a] / len;
+    const SurfacePoint<3> sp = geometry.nearest(x);
+    const double err = sp.distance - t;
+    sum += err;
+    sum2 += err * err;
+    double dot = 0.0;
+    for (int a = 0; a < 3; ++a) dot += sp.normal[a] * e[a] / len;
+    angle_sum += std::acos(std::min(1.0, dot));
+  }
+  const double mean = sum / samples, rms = std::sqrt(sum2 / samples);
+  // the field alone at the voxel centres within 4 voxels of the surface, for contrast
+  double field_sum = 0.0;
+  int field_n = 0;
+  for (int z = 0; z < im.n[2]; ++z)
+    for (int y = 0; y < im.n[1]; ++y)
+      for (int x = 0; x < im.n[0]; ++x) {
+        const double exact = std::hypot(x * im.h - c[0], y * im.h - c[1], z * im.h - c[2]) - R;
+        if (std::abs(exact) > 4.0 * im.h || std::abs(exact) < im.h) continue;
+        field_sum += std::abs(phi[at(im, x, y, z)]) - std::abs(exact);
+        ++field_n;
+      }
+  const double field_bias = field_sum / field_n;
+  std::printf("distance error mean %+.3f rms %.3f voxels, normals %.2f degrees off on average; the field's |phi| at the centres 1-4 voxels "
+              "from the surface %+.3f voxels off on average\n",
+              mean / im.h, rms / im.h, angle_sum / samples * 180.0 / M_PI, field_bias / im.h);
+  EXPECT_LT(field_bias, -0.08 * im.h) << "the field alone is short (what the distance corrects)";
+  EXPECT_LT(std::abs(mean), 0.07 * im.h) << "unbiased";
+  EXPECT_LT(rms, 0.25 * im.h) << "the voxels' own resolution";
+  EXPECT_LT(angle_sum / samples, 8.0 * M_PI / 180.0) << "normals within a few degrees";
+}
+
 int main(int argc, char** argv) {
+  Kokkos::ScopeGuard kokkos(argc, argv);
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
