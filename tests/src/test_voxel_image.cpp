@@ -23,6 +23,14 @@ VoxelImage image(int n, double h) {
 std::size_t at(const VoxelImage& im, int x, int y, int z) {
   return x + static_cast<std::size_t>(im.n[0]) * (y + static_cast<std::size_t>(im.n[1]) * z);
 }
+/// A sphere of radius R (10 voxels) about c, in an image of 32 x 35 x 37 voxels of 0.1.
+VoxelImage sphereImage(const double (&c)[3], double R) {
+  VoxelImage im = image(32, 0.1);
+  for (int z = 0; z < im.n[2]; ++z)
+    for (int y = 0; y < im.n[1]; ++y)
+      for (int x = 0; x < im.n[0]; ++x) im.solid[at(im, x, y, z)] = std::hypot(x * im.h - c[0], y * im.h - c[1], z * im.h - c[2]) < R;
+  return im;
+}
 }  // namespace
 
 TEST(VoxelImage, HalfSpaceIsExactAlongEachAxis) {
@@ -45,11 +53,8 @@ TEST(VoxelImage, HalfSpaceIsExactAlongEachAxis) {
 }
 
 TEST(VoxelImage, SphereWithinHalfAVoxel) {
-  VoxelImage im = image(32, 0.1);
   const double c[3] = {1.55, 1.7, 1.9}, R = 1.0;
-  for (int z = 0; z < im.n[2]; ++z)
-    for (int y = 0; y < im.n[1]; ++y)
-      for (int x = 0; x < im.n[0]; ++x) im.solid[at(im, x, y, z)] = std::hypot(x * im.h - c[0], y * im.h - c[1], z * im.h - c[2]) < R;
+  const VoxelImage im = sphereImage(c, R);
   const auto phi = signedDistance(im);
   double worst = 0.0;
   int wrong_sign = 0;
@@ -72,11 +77,8 @@ TEST(VoxelImage, NoSolidIsFarFromEverything) {
 
 TEST(VoxelImage, GeometryDistanceAroundASphereIsUnbiased) {
   // a sphere of 10 voxels' radius; points within 4 voxels of its surface, in random directions
-  VoxelImage im = image(32, 0.1);
   const double c[3] = {1.55, 1.7, 1.9}, R = 1.0;
-  for (int z = 0; z < im.n[2]; ++z)
-    for (int y = 0; y < im.n[1]; ++y)
-      for (int x = 0; x < im.n[0]; ++x) im.solid[at(im, x, y, z)] = std::hypot(x * im.h - c[0], y * im.h - c[1], z * im.h - c[2]) < R;
+  const VoxelImage im = sphereImage(c, R);
   const auto phi = signedDistance(im);
   VoxelField f;
   Kokkos::View<float*, MemSpace> d("Isph::Test::phi", phi.size());
