@@ -226,24 +226,23 @@ private:
   /// two solids) keeps the field's value.
   KOKKOS_INLINE_FUNCTION double voxelDistance(const double (&x)[Dim], double (&n)[Dim]) const {
     const double h = voxels_.h, phi0 = voxelPhi(x);
-    double len2 = voxelGradient(x, n), len = Math::sqrt(len2);
-    for (int c = 0; c < Dim; ++c) n[c] = len > 0.0 ? n[c] / len : (c == 0 ? 1.0 : 0.0);
     double y[Dim], g[Dim], phi = phi0;
-    for (int c = 0; c < Dim; ++c) y[c] = x[c];
+    double g2 = voxelGradient(x, g);  // x's gradient: its normal and the first step's
+    const double len = Math::sqrt(g2);
+    for (int c = 0; c < Dim; ++c) {
+      n[c] = len > 0.0 ? g[c] / len : (c == 0 ? 1.0 : 0.0);
+      y[c] = x[c];
+    }
     for (int it = 0; it < 12 && Kokkos::Experimental::fabs(phi) > 1e-4 * h; ++it) {
-      const double g2 = voxelGradient(y, g);
+      if (it > 0) g2 = voxelGradient(y, g);
       if (!(g2 > 1e-4)) break;  // flat: a ridge or the image's border
       for (int c = 0; c < Dim; ++c) y[c] -= phi * g[c] / g2;
       phi = voxelPhi(y);
     }
     if (Kokkos::Experimental::fabs(phi) > 0.01 * h) return phi0;  // no surface reached
-    double d2 = 0.0, r[Dim];
-    for (int c = 0; c < Dim; ++c) {
-      r[c] = x[c] - y[c];
-      d2 += r[c] * r[c];
-    }
-    const double d = Math::sqrt(d2), side = phi0 < 0.0 ? -1.0 : 1.0;
-    return side * d;
+    double d2 = 0.0;
+    for (int c = 0; c < Dim; ++c) d2 += (x[c] - y[c]) * (x[c] - y[c]);
+    return phi0 < 0.0 ? -Math::sqrt(d2) : Math::sqrt(d2);
   }
 
   /// Signed distance to one solid (> 0 outside) and the unit normal out of it.

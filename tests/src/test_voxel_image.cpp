@@ -23,12 +23,20 @@ VoxelImage image(int n, double h) {
 std::size_t at(const VoxelImage& im, int x, int y, int z) {
   return x + static_cast<std::size_t>(im.n[0]) * (y + static_cast<std::size_t>(im.n[1]) * z);
 }
+/// f(x, y, z, k) for every voxel, k its index in the image.
+template <class F> void forEachVoxel(const VoxelImage& im, const F& f) {
+  for (int z = 0; z < im.n[2]; ++z)
+    for (int y = 0; y < im.n[1]; ++y)
+      for (int x = 0; x < im.n[0]; ++x) f(x, y, z, at(im, x, y, z));
+}
+/// The signed distance of voxel (x, y, z)'s centre from the sphere of radius R about c.
+double sphereDistance(const VoxelImage& im, const double (&c)[3], double R, int x, int y, int z) {
+  return std::hypot(x * im.h - c[0], y * im.h - c[1], z * im.h - c[2]) - R;
+}
 /// A sphere of radius R (10 voxels) about c, in an image of 32 x 35 x 37 voxels of 0.1.
 VoxelImage sphereImage(const double (&c)[3], double R) {
   VoxelImage im = image(32, 0.1);
-  for (int z = 0; z < im.n[2]; ++z)
-    for (int y = 0; y < im.n[1]; ++y)
-      for (int x = 0; x < im.n[0]; ++x) im.solid[at(im, x, y, z)] = std::hypot(x * im.h - c[0], y * im.h - c[1], z * im.h - c[2]) < R;
+  forEachVoxel(im, [&](int x, int y, int z, std::size_t k) { im.solid[k] = sphereDistance(im, c, R, x, y, z) < 0.0; });
   return im;
 }
 }  // namespace
@@ -36,18 +44,14 @@ VoxelImage sphereImage(const double (&c)[3], double R) {
 TEST(VoxelImage, HalfSpaceIsExactAlongEachAxis) {
   for (int axis = 0; axis < 3; ++axis) {
     VoxelImage im = image(12, 0.5);
-    for (int z = 0; z < im.n[2]; ++z)
-      for (int y = 0; y < im.n[1]; ++y)
-        for (int x = 0; x < im.n[0]; ++x) im.solid[at(im, x, y, z)] = (axis == 0 ? x : axis == 1 ? y : z) < 4;
+    forEachVoxel(im, [&](int x, int y, int z, std::size_t k) { im.solid[k] = (axis == 0 ? x : axis == 1 ? y : z) < 4; });
     const auto phi = signedDistance(im);
     double worst = 0.0;
-    for (int z = 0; z < im.n[2]; ++z)
-      for (int y = 0; y < im.n[1]; ++y)
-        for (int x = 0; x < im.n[0]; ++x) {
-          const int c = axis == 0 ? x : axis == 1 ? y : z;
-          const double exact = (c + 0.5 - 4.0) * im.h;  // the face between voxels 3 and 4
-          worst = std::max(worst, std::abs(phi[at(im, x, y, z)] - exact));
-        }
+    forEachVoxel(im, [&](int x, int y, int z, std::size_t k) {
+      const int c = axis == 0 ? x : axis == 1 ? y : z;
+      const double exact = (c + 0.5 - 4.0) * im.h;  // the face between voxels 3 and 4
+      worst = std::max(worst, std::abs(phi[k] - exact));
+    });
     EXPECT_LT(worst, 1e-6) << "axis " << axis;
   }
 }
@@ -58,14 +62,11 @@ TEST(VoxelImage, SphereWithinHalfAVoxel) {
   const auto phi = signedDistance(im);
   double worst = 0.0;
   int wrong_sign = 0;
-  for (int z = 0; z < im.n[2]; ++z)
-    for (int y = 0; y < im.n[1]; ++y)
-      for (int x = 0; x < im.n[0]; ++x) {
-        const double exact = std::hypot(x * im.h - c[0], y * im.h - c[1], z * im.h - c[2]) - R;
-        const double p = phi[at(im, x, y, z)];
-        worst = std::max(worst, std::abs(p - exact));
-        wrong_sign += (p > 0.0) != (im.solid[at(im, x, y, z)] == 0);
-      }
+  forEachVoxel(im, [&](int x, int y, int z, std::size_t k) {
+    const double p = phi[k];
+    worst = std::max(worst, std::abs(p - sphereDistance(im, c, R, x, y, z)));
+    wrong_sign += (p > 0.0) != (im.solid[k] == 0);
+  });
   EXPECT_LT(worst, 0.5 * im.h + 1e-9) << "the surface half a voxel from the other phase's centres is first order";
   EXPECT_EQ(wrong_sign, 0) << "positive in the fluid, negative in the solid";
 }
@@ -118,14 +119,12 @@ TEST(VoxelImage, GeometryDistanceAroundASphereIsUnbiased) {
   // the field alone at the voxel centres within 4 voxels of the surface, for contrast
   double field_sum = 0.0;
   int field_n = 0;
-  for (int z = 0; z < im.n[2]; ++z)
-    for (int y = 0; y < im.n[1]; ++y)
-      for (int x = 0; x < im.n[0]; ++x) {
-        const double exact = std::hypot(x * im.h - c[0], y * im.h - c[1], z * im.h - c[2]) - R;
-        if (std::abs(exact) > 4.0 * im.h || std::abs(exact) < im.h) continue;
-        field_sum += std::abs(phi[at(im, x, y, z)]) - std::abs(exact);
-        ++field_n;
-      }
+  forEachVoxel(im, [&](int x, int y, int z, std::size_t k) {
+    const double exact = sphereDistance(im, c, R, x, y, z);
+    if (std::abs(exact) > 4.0 * im.h || std::abs(exact) < im.h) return;
+    field_sum += std::abs(phi[k]) - std::abs(exact);
+    ++field_n;
+  });
   const double field_bias = field_sum / field_n;
   std::printf("distance error mean %+.3f rms %.3f voxels, normals %.2f degrees off on average; the field's |phi| at the centres 1-4 voxels "
               "from the surface %+.3f voxels off on average\n",
